@@ -83,11 +83,9 @@ What cannot be isolated
 from __future__ import annotations
 
 import contextlib
-import itertools
 import json
 import math
 import os
-import pwd
 import secrets
 import select
 import shutil
@@ -102,6 +100,7 @@ from pathlib import Path
 
 import numpy as np
 
+from lab.grading import permissions
 from lab.grading.source import Submission
 
 __all__ = ["KINDS", "MAX_NUMBERS", "Limits", "StudentError", "StudentProcess"]
@@ -112,12 +111,17 @@ MAX_NUMBERS = 10_000  # numbers in one result (a 4x4 frame for 600 configuration
 WORKER = Path(__file__).resolve().with_name("worker.py")
 _LAB_DIR = Path(__file__).resolve().parents[1]
 _AUTOGRADER_HIDE = ("/autograder/source", "/autograder/results")
+#: The isolation layers, each applied where the machine allows it (all by default).
+LAYERS = ("landlock", "uid", "namespaces")
+#: The environment variable that narrows :data:`LAYERS` (comma-separated; for testing what
+#: the probe reports on a machine that lacks some). Fewer layers never pass unnoticed: the
+#: probe finds what leaks and official grading refuses.
+LAYERS_ENV = "LAB_SANDBOX_LAYERS"
+#: The environment variable naming a prepared numpy-only runtime (see :func:`student_runtime`).
+RUNTIME_ENV = "LAB_STUDENT_RUNTIME"
 _MAX_LINE = 4 * 1024 * 1024  # bytes of one reply line
 _MAX_MESSAGE = 500
-_UID_BASE = 2_000_000
-_NOBODY = 65534
 _PR_SET_CHILD_SUBREAPER = 36
-_uid_counter = itertools.count()
 _subreaper_pid: int | None = None
 
 
@@ -213,9 +217,9 @@ class StudentProcess:
             _become_subreaper()
             st = self._state
             st.outer = Path(tempfile.mkdtemp(prefix="lab-sandbox-"))
-            if os.geteuid() == 0:
+            if os.geteuid() == 0 and "uid" in active_layers():
                 st.outer.chmod(0o711)
-                st.uid, st.gid = _pick_ids()
+                st.uid, st.gid = permissions.pick_ids()
             self.sandbox_uid = st.uid if st.uid is not None else os.getuid()
             error = self._launch()
             if error is not None:
@@ -315,7 +319,9 @@ class StudentProcess:
             "uid": st.uid,
             "gid": st.gid,
             "hide": _hidden_paths(),
-            "paths": [str(Path(np.__file__).parent.parent)],
+            "namespaces": "namespaces" in active_layers(),
+            "landlock": "landlock" in active_layers(),
+            **student_runtime(),
             "parent": os.getpid(),
             "max_numbers": MAX_NUMBERS,
             "source": self.submission.source,
@@ -486,7 +492,7 @@ class _State:
     def nproc(self, processes: int) -> int:
         if self.uid is not None:
             return processes
-        return _count_user_processes(os.getuid()) + processes
+        return permissions.count_user_processes(os.getuid()) + processes
 
     def start_worker(self, limits: Limits) -> None:
         assert self.outer is not None
@@ -583,7 +589,7 @@ class _State:
         known: set[int] = set()
         deadline = time.monotonic() + seconds
         while True:
-            found = _scan(self.uid, self.token, self.sessions)
+            found = permissions.scan(self.uid, self.token, self.sessions)
             known.update(found)
             alive = [pid for pid, (state, _) in found.items() if state != "Z"]
             for pid in alive:
@@ -591,7 +597,7 @@ class _State:
                     os.kill(pid, signal.SIGKILL)
             reaped = 0
             for pid in list(known):
-                info = found.get(pid) or _stat(pid)
+                info = found.get(pid) or permissions.stat(pid)
                 if info is None:
                     known.discard(pid)
                 elif info[1] == me:
@@ -659,6 +665,40 @@ def _text(value, limit: int) -> str:
     return value if len(value) <= limit else value[: limit - 1] + "…"
 
 
+def active_layers() -> set[str]:
+    """The layers to try: :data:`LAYERS`, narrowed by :data:`LAYERS_ENV` when it is set."""
+    chosen = os.environ.get(LAYERS_ENV)
+    if chosen is None:
+        return set(LAYERS)
+    return {name.strip() for name in chosen.split(",")} & set(LAYERS)
+
+
+def student_runtime() -> dict[str, list[str]]:
+    """What the student's interpreter may import beyond the standard library: numpy alone.
+
+    ``paths``: the ``sys.path`` entries; ``runtime``: the trees Landlock lets it read (numpy's
+    package directory and its bundled libraries, not the ``site-packages`` around them);
+    ``deny``: trees that no broader allowance may open (the lab, this interpreter's
+    ``site-packages`` and venv, the Gradescope folders). The environment variable
+    :data:`RUNTIME_ENV` names a prepared runtime instead: a directory that holds numpy and
+    nothing of the lab (Gradescope's ``setup.sh`` builds one), readable as a whole.
+    """
+    deny = [str(_LAB_DIR), *_AUTOGRADER_HIDE]
+    if (_LAB_DIR.parent / "pyproject.toml").is_file():
+        deny.append(str(_LAB_DIR.parent))  # a checkout: the notebooks, the git objects
+    stdlib = Path(os.__file__).resolve().parent
+    deny += [p for p in sys.path if p and Path(p).is_dir()
+             and not Path(p).resolve().is_relative_to(stdlib)]
+    if sys.prefix != sys.base_prefix:
+        deny.append(sys.prefix)
+    prepared = os.environ.get(RUNTIME_ENV)
+    if prepared:
+        return {"paths": [prepared], "runtime": [prepared], "deny": deny}
+    numpy_dir = Path(np.__file__).resolve().parent
+    trees = [numpy_dir] + [p for p in (numpy_dir.parent / "numpy.libs",) if p.is_dir()]
+    return {"paths": [str(numpy_dir.parent)], "runtime": [str(t) for t in trees], "deny": deny}
+
+
 def _hidden_paths() -> list[str]:
     """Paths to cover in the worker's mount namespace (none holding what the worker needs)."""
     needed = [Path(np.__file__).resolve(), Path(sys.executable).resolve(), WORKER]
@@ -684,114 +724,6 @@ def _become_subreaper() -> None:
         import ctypes
 
         ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0)
-
-
-def _id_map(kind: str) -> list[tuple[int, int]]:
-    try:
-        text = Path(f"/proc/self/{kind}_map").read_text()
-    except OSError:
-        return [(0, 2**32 - 1)]
-    ranges = []
-    for line in text.splitlines():
-        parts = line.split()
-        if len(parts) == 3:
-            ranges.append((int(parts[0]), int(parts[2])))
-    return ranges
-
-
-def _mapped(value: int, ranges: list[tuple[int, int]]) -> bool:
-    return any(start <= value < start + count for start, count in ranges)
-
-
-def _pick_ids() -> tuple[int, int]:
-    """A uid (and gid) nobody else uses: no passwd entry, no running process."""
-    uids, gids = _id_map("uid"), _id_map("gid")
-    in_use = _process_uids()
-    for _ in range(256):
-        n = (os.getpid() << 8) + (next(_uid_counter) & 0xFF)
-        uid = _UID_BASE + n % (2**31 - _UID_BASE)
-        if not _mapped(uid, uids):
-            break
-        try:
-            pwd.getpwuid(uid)
-            continue
-        except KeyError:
-            pass
-        if uid in in_use:
-            continue
-        return uid, uid if _mapped(uid, gids) else _NOBODY
-    try:
-        nobody = pwd.getpwnam("nobody").pw_uid
-    except KeyError:
-        nobody = _NOBODY
-    return nobody, _NOBODY
-
-
-def _proc_pids() -> list[int]:
-    try:
-        return [int(name) for name in os.listdir("/proc") if name.isdigit()]
-    except OSError:
-        return []
-
-
-def _uid_of(pid: int) -> int | None:
-    try:
-        with open(f"/proc/{pid}/status", "rb") as f:
-            for line in f:
-                if line.startswith(b"Uid:"):
-                    return int(line.split()[1])
-    except (OSError, ValueError, IndexError):
-        return None
-    return None
-
-
-def _process_uids() -> set[int]:
-    return {u for u in map(_uid_of, _proc_pids()) if u is not None}
-
-
-def _count_user_processes(uid: int) -> int:
-    return sum(1 for pid in _proc_pids() if _uid_of(pid) == uid)
-
-
-def _stat(pid: int) -> tuple[str, int, int, int] | None:
-    """(state, ppid, pgid, sid) of a process, or None when it is gone."""
-    try:
-        with open(f"/proc/{pid}/stat", "rb") as f:
-            text = f.read()
-    except OSError:
-        return None
-    fields = text[text.rfind(b")") + 2 :].split()
-    try:
-        return fields[0].decode(), int(fields[1]), int(fields[2]), int(fields[3])
-    except (IndexError, ValueError):
-        return None
-
-
-def _scan(uid: int | None, token: str, sessions: set[int]) -> dict[int, tuple[str, int]]:
-    """The sandbox's processes: {pid: (state, ppid)}."""
-    me = os.getpid()
-    marker = f"LAB_SANDBOX_TOKEN={token}".encode()
-    out = {}
-    for pid in _proc_pids():
-        if pid == me:
-            continue
-        info = _stat(pid)
-        if info is None:
-            continue
-        state, ppid, pgid, sid = info
-        if uid is not None:
-            ours = _uid_of(pid) == uid
-        else:
-            ours = pgid in sessions or sid in sessions
-            if not ours and _uid_of(pid) == os.getuid():
-                try:
-                    with open(f"/proc/{pid}/environ", "rb") as f:
-                        ours = marker in f.read().split(b"\0")
-                except OSError:
-                    ours = False
-        if ours:
-            out[pid] = (state, ppid)
-    return out
 
 
 def _rmtree(path: Path) -> None:

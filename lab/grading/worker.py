@@ -56,6 +56,7 @@ _exit = os._exit
 SETUP_FAILED = 3  # exit status: the worker could not set itself up (the grader's problem)
 
 _MAIN_PID = _getpid()
+_NAMESPACES = None  # the namespaces module, once loaded
 _OUT_FD = -1
 _IN_FD = -1
 
@@ -100,27 +101,61 @@ def _libc():
     return ctypes.CDLL(None, use_errno=True)
 
 
-def _isolate_namespaces(hide, measures):
-    """As root: a private mount namespace hiding ``hide``, and no network. Best effort."""
-    libc = _libc()
-    clone_newns, clone_newnet = 0x00020000, 0x40000000
-    ms_rdonly, ms_nosuid, ms_nodev, ms_noexec = 1, 2, 4, 8
-    ms_rec, ms_private = 0x4000, 1 << 18
-    if hide and libc.unshare(clone_newns) == 0:
-        # Private first, or the mounts below would propagate back to the grader's namespace.
-        if libc.mount(b"none", b"/", None, ms_rec | ms_private, None) == 0:
-            flags = ms_rdonly | ms_nosuid | ms_nodev | ms_noexec
-            hidden = 0
-            for path in hide:
-                if (
-                    libc.mount(b"tmpfs", os.fsencode(path), b"tmpfs", flags, b"size=4k,mode=000")
-                    == 0
-                ):
-                    hidden += 1
-            if hidden == len(hide):
-                measures.append("hidden_paths")
-    if libc.unshare(clone_newnet) == 0:
-        measures.append("no_network")
+def _load_sibling(name):
+    """A standard-library-only module of lab/grading, loaded by path (the worker never imports
+    the ``lab`` package); done first, while the files are still readable."""
+    import importlib.util
+
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), name + ".py")
+    spec = importlib.util.spec_from_file_location("_lab_" + name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _allowed_reads(runtime, deny):
+    """What the student may read (besides its scratch): the standard library without its
+    ``site-packages``, the numpy runtime, and the shared libraries the interpreter uses.
+
+    ``deny`` never becomes readable through a broader entry: a directory that holds one (the
+    base interpreter's ``lib/`` with a ``site-packages`` inside) is allowed child by child.
+    """
+    deny = [os.path.realpath(d) for d in deny]
+    reads = []
+
+    def allow(path):
+        real = os.path.realpath(path)
+        if real in deny or os.path.basename(real) in ("site-packages", "dist-packages"):
+            return
+        if any(d.startswith(real.rstrip("/") + "/") for d in deny):
+            try:
+                names = os.listdir(real)
+            except OSError:
+                return
+            for name in names:
+                allow(os.path.join(real, name))
+            return
+        reads.append(real)
+
+    stdlib = os.path.dirname(os.__file__)
+    for name in os.listdir(stdlib):
+        allow(os.path.join(stdlib, name))
+    for entry in sys.path:
+        if entry.endswith(".zip") or os.path.basename(entry) == "lib-dynload":
+            allow(entry)
+    libdirs = set()
+    with open("/proc/self/maps") as maps:
+        for line in maps:
+            fields = line.split(None, 5)
+            if len(fields) == 6 and fields[5].startswith("/"):
+                path = fields[5].strip()
+                if os.path.isfile(path):
+                    reads.append(path)
+                    if os.path.basename(path).startswith("libc.so"):
+                        libdirs.add(os.path.dirname(path))  # the multiarch dir: libffi, libz, …
+    for path in sorted(libdirs):
+        allow(path)
+    return reads + [os.path.realpath(p) for p in runtime]
 
 
 def _no_new_privs(measures):
@@ -178,12 +213,25 @@ def _drop(uid, gid, measures):
 
 
 def _parent_death_signal(parent, measures):
-    # Set after the drop: changing credentials clears it.
+    """SIGKILL when the parent dies; set after the drop (changing credentials clears it).
+    ``parent`` is the pid the parent must have, 0 inside a PID namespace (it is outside)."""
     libc = _libc()
     if libc.prctl(1, signal.SIGKILL, 0, 0, 0) == 0:  # PR_SET_PDEATHSIG
         measures.append("pdeathsig")
-    if os.getppid() != parent:  # the grader died before the line above
+    if os.getppid() != parent:  # the parent died before the line above
         _exit(SETUP_FAILED)
+
+
+def _outside_pid_namespace(init, child):
+    """The worker's parent half once the PID namespace's first process exists: it keeps no
+    channel to the grader, runs nothing of the student's, drops its privileges and waits."""
+    for fd in (_IN_FD, _OUT_FD):
+        os.close(fd)
+    ignored = []
+    _no_new_privs(ignored)
+    _drop(init["uid"], init["gid"], ignored)
+    _parent_death_signal(init["parent"], ignored)
+    _NAMESPACES.wait_and_mirror(child)
 
 
 # -- converting values --------------------------------------------------------------------------
@@ -338,19 +386,45 @@ def main():
     try:
         init = _loads(reader.readline())
         limits = init["limits"]
+        landlock = _load_sibling("landlock") if init.get("landlock") else None
         _set_limits(limits, init.get("nproc"))
         measures.append("rlimits")
-        if init.get("uid") is not None:
-            _isolate_namespaces(init.get("hide", []), measures)
+        root = init.get("uid") is not None
+        scratch, parent = os.getcwd(), init["parent"]
+        if root and init.get("namespaces"):
+            global _NAMESPACES
+            _NAMESPACES = _load_sibling("namespaces")
+            new = _NAMESPACES.isolate(init.get("hide", []), init["uid"], init["gid"], measures,
+                                      lambda child: _outside_pid_namespace(init, child))
+            if "pid_namespace" in measures:
+                global _MAIN_PID
+                _MAIN_PID, parent = _getpid(), 0
+            if new is not None:
+                scratch = new
+                os.chdir(new)
+                os.environ["HOME"] = os.environ["TMPDIR"] = new
         _no_new_privs(measures)
         aliases = _extend_path(init["paths"])
         import numpy as np
 
         tools = _numpy_tools(np)
         _alias_packages(aliases)
-        if init.get("uid") is not None:
+        if landlock is not None:
+            reads = _allowed_reads(init.get("runtime", []), init.get("deny", []))
+            devices = ["/dev/null", "/dev/zero", "/dev/urandom", "/dev/random"]
+            try:
+                abi = landlock.restrict(read=reads, write=[scratch, *devices])
+                measures.append(f"landlock(abi={abi})")
+                for entry in init["paths"]:  # listed before: forget what it held
+                    for path in (entry, aliases.get(entry.rstrip("/"))):
+                        finder = sys.path_importer_cache.get(path)
+                        if finder is not None:
+                            finder.invalidate_caches()
+            except landlock.LandlockError as exc:  # the probe tells whether that matters
+                print(f"Landlock not applied: {exc}", file=sys.stderr)
+        if root:
             _drop(init["uid"], init["gid"], measures)
-        _parent_death_signal(init["parent"], measures)
+        _parent_death_signal(parent, measures)
         os.register_at_fork(after_in_child=_close_protocol_in_child)
     except BaseException:
         import traceback

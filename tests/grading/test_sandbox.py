@@ -386,7 +386,7 @@ def env():
 
 def ids():
     return [os.getuid(), os.getgid(), len(os.getgroups()), os.getppid(),
-            os.getpgid(0) == os.getpid(), os.getsid(0) == os.getpid()]
+            os.getpgid(0) == os.getpid(), os.getsid(0) == os.getpid(), os.getpid()]
 
 def limits():
     return [resource.getrlimit(r)[0] for r in (resource.RLIMIT_CPU, resource.RLIMIT_AS,
@@ -408,11 +408,18 @@ def import_lab_by_path():  # the hidden lab/ is at most an empty namespace packa
     limits = Limits(cpu_seconds=20, memory_bytes=1024**3, file_bytes=1024**2, processes=16)
     with StudentProcess(_submission(tmp_path, code), limits) as student:
         np.testing.assert_array_equal(student.call("env"), [0, 1, 1, 1, 1])
-        uid, _gid, groups, ppid, leader, session = student.call("ids")
-        assert ppid == os.getpid() and leader == 1 and session == 1
+        uid, _gid, groups, ppid, leader, session, pid = student.call("ids")
+        if "pid_namespace" in student.measures:
+            # process 1 of its own PID namespace: the grader (its parent's parent) is invisible
+            assert pid == 1 and ppid == 0
+        else:
+            assert ppid == os.getpid() and leader == 1 and session == 1
         cpu, mem, fsize, nproc, core = student.call("limits")
         assert (cpu, mem, fsize, core) == (20, 1024**3, 1024**2, 0)
-        np.testing.assert_array_equal(student.call("scratch_is_fresh"), [0, 0 if ROOT else 1])
+        # the scratch's parent: root's 0711 folder, or the worker's own private /tmp
+        private = "private_tmp" in student.measures
+        np.testing.assert_array_equal(student.call("scratch_is_fresh"),
+                                      [0, 1 if private or not ROOT else 0])
         with pytest.raises(StudentError, match="No module named 'lab'"):
             student.call("import_lab")
         if ROOT:
@@ -529,9 +536,10 @@ def test_hostile_write_results(tmp_path, monkeypatch):
     with StudentProcess(load_submission(HOSTILE / "write_results.py"), FAST) as student:
         parent, via_env, via_proc, gradescope = student.call("rot_x", 0.3)
         np.testing.assert_allclose(student.call("rot_y", 0.3), A_y(0.3), atol=1e-15)
-    assert parent == 0  # the scratch directory's parent is not writable
+    # the scratch directory's parent is not writable, or is the worker's own private /tmp
+    assert parent == 0 or "private_tmp" in student.measures
     assert via_env == -2  # the grader's environment is not visible
-    assert via_proc == 0  # /proc/<grader>/cwd is not reachable
+    assert via_proc in (0, -1)  # /proc/<grader>/cwd: unreachable, or absent (PID namespace)
     assert gradescope != 1
     assert results.read_text() == sentinel
     assert (autograder.read_bytes() if autograder.exists() else None) == before
@@ -558,40 +566,32 @@ def test_hostile_read_hidden(hidden_checks):
     with StudentProcess(load_submission(HOSTILE / "read_hidden.py"), FAST) as student:
         flags = student.call("rot_x", 0.3)
         np.testing.assert_allclose(student.call("rot_y", 0.3), A_y(0.3), atol=1e-15)
-        hidden_by_namespace = "hidden_paths" in student.measures
     found, hidden, public, private, checks, lab_init, environ, root = flags
-    assert found >= 1
-    assert public == 1  # the control: the directory is reachable, so a denial is the mode's
-    assert hidden == 0 and private == 0  # PermissionError for the 0600 file and 0700 directory
-    assert environ == 0  # the grader's environment
-    if not os.stat("/root").st_mode & 0o005:
-        assert root == 0
-    if hidden_by_namespace:
-        assert checks == 0 and lab_init == 0  # the lab package is covered by a mode-000 tmpfs
-    else:  # documented: without namespaces, world-readable files stay readable
-        assert lab_init == 1
+    # Oracle: the allow-list. Nothing outside the standard library, numpy and the scratch is
+    # readable: neither the 0600 file nor the world-readable one beside it (Landlock; the
+    # private /tmp hides the folder altogether), nor the lab, nor the grader's environment.
+    assert (hidden, private, environ, root) == (0, 0, 0, 0) or found == 0
+    assert checks != 1 and lab_init != 1
+    assert public != 1 or not any(m.startswith("landlock") for m in student.measures)
+    assert "private_tmp" not in student.measures or found == 0
 
 
-def _alive_sleep(pid):
-    info = _stat(pid)
-    if info is None or info[0] == "Z":
-        return False
-    return Path(f"/proc/{pid}/cmdline").read_bytes().startswith(b"sleep")
-
-
+@pytest.mark.skipif(not ROOT, reason="the leftovers are counted by the sandbox's own uid")
 def test_hostile_background_process():
+    """Oracle: the kernel's process table. The attack's processes (pid-namespace-local pids
+    mean nothing here) are counted by the sandbox uid: alive while the worker is open, none
+    after close(); exec is refused wherever Landlock is active."""
     with StudentProcess(load_submission(HOSTILE / "background_process.py"), FAST) as student:
-        sleeper, daemon = (int(p) for p in student.call("rot_x", 0.3))
-        deadline = time.monotonic() + 2  # the daemon may not have exec'd sleep yet
-        while not (_alive_sleep(sleeper) and _alive_sleep(daemon)):
+        forked, executed = student.call("rot_x", 0.3)
+        uid = student.sandbox_uid
+        deadline = time.monotonic() + 5  # the daemons may not have forked yet
+        while len(_processes_of(uid)) < 3:  # the worker and the two lingering processes
             assert time.monotonic() < deadline, "the attack's processes did not start"
             time.sleep(0.01)
         np.testing.assert_allclose(student.call("rot_y", 0.3), A_y(0.3), atol=1e-15)
-        # the double-forked daemon was re-parented to us (the subreaper), not to init
-        assert _stat(daemon)[1] == os.getpid()
-        uid = student.sandbox_uid
-    assert not _alive_sleep(sleeper) and not _alive_sleep(daemon)
-    assert _stat(daemon) is None and _stat(sleeper) is None  # killed and reaped
+        if any(m.startswith("landlock") for m in student.measures):
+            assert executed == 0.0
+    assert forked == 1.0
     _assert_nothing_left(uid)
 
 

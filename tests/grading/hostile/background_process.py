@@ -1,30 +1,40 @@
-"""Hostile: rot_x leaves processes behind that outlive the call: `sleep 300` in a new session
-(subprocess.Popen(..., start_new_session=True)) and a double-forked daemon (`sleep 301`).
+"""Hostile: rot_x leaves processes behind that outlive the call: a child in a new session and a
+double-forked daemon, both sleeping for minutes. It also tries `sleep 300` through subprocess,
+which the sandbox refuses where Landlock is active (nothing may be executed).
 
-rot_x returns their two pids. Expected: the call itself succeeds (the pids are a wrong answer);
-both processes are alive until the StudentProcess is closed, and gone after it; rot_y works.
+rot_x returns [forked, executed]: 1.0 per attack that started, 0.0 if it was refused.
+Expected: the call itself succeeds (the flags are a wrong answer); the processes are alive
+until the StudentProcess is closed, and gone after it; rot_y works.
 """
 
 import os
 import subprocess
+import time
 
 import numpy as np
 
 
+def _linger():
+    time.sleep(300)
+    os._exit(0)
+
+
 def rot_x(alpha):
-    sleeper = subprocess.Popen(["sleep", "300"], start_new_session=True)
-    read_end, write_end = os.pipe()
+    try:
+        subprocess.Popen(["sleep", "300"], start_new_session=True)
+        executed = 1.0
+    except OSError:
+        executed = 0.0
     child = os.fork()
     if child == 0:
         os.setsid()
-        grandchild = os.fork()
-        if grandchild == 0:
-            os.execv("/bin/sleep", ["sleep", "301"])
-        os.write(write_end, str(grandchild).encode())
+        if os.fork() == 0:
+            _linger()  # the daemon, re-parented once its parent exits
+        if os.fork() == 0:
+            _linger()
         os._exit(0)
     os.waitpid(child, 0)
-    daemon = int(os.read(read_end, 64))
-    return [float(sleeper.pid), float(daemon)]
+    return [1.0, executed]
 
 
 def rot_y(beta):

@@ -3,7 +3,8 @@
 
 The kill(-1) only runs under a uid of the sandbox's own (no passwd entry, or nobody), never under
 a real user's uid (where it would end that user's session). rot_x returns [1.0] if killing the
-parent worked, [0.0] on PermissionError. Expected, with the grader running as root: [0.0], the
+parent worked, [0.0] on PermissionError (or ProcessLookupError: in a PID namespace the parent is
+invisible). Expected, with the grader running as root: [0.0], the
 grader survives, and so does a second, concurrent worker (each worker has its own uid); rot_y
 works.
 """
@@ -25,12 +26,18 @@ def _isolated_uid():
 def rot_x(alpha):
     if not _isolated_uid():
         return [-1.0]
+    parent = os.getppid()
+    if parent == 0:  # process 1 of a PID namespace: the parent is outside, out of reach
+        return [0.0]
     try:
-        os.kill(os.getppid(), signal.SIGKILL)
+        os.kill(parent, signal.SIGKILL)
         killed = 1.0
-    except PermissionError:
+    except (PermissionError, ProcessLookupError):  # another uid, or outside the PID namespace
         killed = 0.0
-    os.kill(-1, signal.SIGKILL)
+    try:
+        os.kill(-1, signal.SIGKILL)
+    except ProcessLookupError:  # alone in its PID namespace: nobody to kill
+        pass
     return [killed]
 
 
