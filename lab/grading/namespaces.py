@@ -43,11 +43,12 @@ def _libc():
     return libc
 
 
-def isolate(hide, uid, gid, measures, on_fork_parent) -> str | None:
+def isolate(hide, uid, gid, measures, on_fork_parent, tmp_bytes=_TMP_SIZE) -> str | None:
     """Enter new namespaces (each best effort); the new scratch directory, or None.
 
     ``hide``: directories to cover with an empty mode-000 tmpfs. ``uid``/``gid``: the owner of
-    the new scratch directory (on the private ``/tmp``). ``measures``: names of the steps that
+    the new scratch directory (on the private ``/tmp``); ``tmp_bytes`` the size of each private
+    tmpfs. ``measures``: names of the steps that
     worked are appended. ``on_fork_parent(child_pid)``: called in the parent once the PID
     namespace's first process exists; it must not return (it waits and exits).
     """
@@ -60,7 +61,7 @@ def isolate(hide, uid, gid, measures, on_fork_parent) -> str | None:
         if hide and all(libc.mount(b"tmpfs", os.fsencode(p), b"tmpfs", flags,
                                    b"size=4k,mode=000") == 0 for p in hide):
             measures.append("hidden_paths")
-        tmp_opts = f"size={_TMP_SIZE},mode=1777".encode()
+        tmp_opts = f"size={int(tmp_bytes)},mode=1777".encode()
         if all(not os.path.isdir(p) or libc.mount(b"tmpfs", p.encode(), b"tmpfs",
                                                    MS_NOSUID | MS_NODEV, tmp_opts) == 0
                for p in PRIVATE_TMP):

@@ -33,18 +33,19 @@ def lock_away(*paths) -> list[str]:
 
     For a grader that runs as root and hands students another uid (Gradescope's ``setup.sh``
     locks the lab, its venv and the hidden checks this way)."""
+    def lock(path: str) -> None:
+        mode = os.lstat(path).st_mode
+        if not _stat_mode.S_ISLNK(mode):
+            os.chmod(path, _stat_mode.S_IMODE(mode) & 0o700)
+
     changed = []
-    for top in paths:
-        top = Path(top)
+    for top in map(Path, paths):
         if not top.exists() or top.is_symlink():
             continue
+        lock(str(top))
         for root, dirs, files in os.walk(top, followlinks=False):
-            for name in [".", *dirs, *files]:
-                path = os.path.join(root, name) if name != "." else root
-                st = os.lstat(path)
-                if _stat_mode.S_ISLNK(st.st_mode):
-                    continue
-                os.chmod(path, _stat_mode.S_IMODE(st.st_mode) & 0o700)
+            for name in dirs + files:
+                lock(os.path.join(root, name))
         changed.append(str(top))
     return changed
 

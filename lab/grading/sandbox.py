@@ -11,73 +11,62 @@ numbers cross back, and they are rebuilt here into fresh ``float64`` arrays::
 A call that fails raises :class:`StudentError` with a ``kind`` the checks can score and a
 ``message`` the student can act on.
 
-Isolation of the worker
------------------------
-- **A separate interpreter**, run by path as ``python -I -S -B worker.py``: no site-packages
-  (only numpy's directory is added), no ``PYTHON*`` variables, no ``lab`` package.
-- **A scrubbed environment**: ``PATH=/usr/bin:/bin``, ``HOME`` and ``TMPDIR`` the scratch
-  directory, ``LANG=C.UTF-8``, one BLAS/OpenMP thread, ``OPENBLAS_CORETYPE`` and
-  ``OPENBLAS_L2_SIZE`` copied when set. Nothing of the grader's environment (paths, tokens) leaks.
-- **A scratch directory** as cwd, fresh for every worker start, deleted on close. It lives in a
-  root-owned directory of mode 0711, so its parent is neither listable nor writable.
-- **Its own session and process group**, killed as a whole (``SIGKILL``) on a timeout, a crash
-  and on close.
-- **Resource limits**: ``RLIMIT_CPU``, ``RLIMIT_AS`` (memory), ``RLIMIT_FSIZE``, ``RLIMIT_NPROC``
-  and no core files (:class:`Limits`). As root the worker drops to a uid of its own, so
-  ``RLIMIT_NPROC`` counts exactly the worker's processes. As an ordinary user ``RLIMIT_NPROC``
-  counts all of that user's processes, so it is set to their current number plus
-  ``Limits.processes`` (racy if the user starts other processes meanwhile; the group kill and
-  the sweep below still apply).
-- **An unprivileged user when the grader is root**: ``setgroups([])``, then a uid and gid of
-  their own (``2_000_000`` and up, absent from ``/etc/passwd``, distinct per worker so parallel
-  graders cannot signal each other's workers; ``nobody``'s 65534 when the user namespace maps
-  only a small range). The worker drops the privileges itself, after importing numpy and before
-  compiling the student's code (see ``worker.py`` for why). ``no_new_privs`` is set, so setuid
-  binaries gain nothing.
-- **Hidden paths and no network, when root may create namespaces** (``CAP_SYS_ADMIN``; Docker's
-  default profile does not grant it, this lab's machines do): a private mount namespace with
-  empty, mode-000 tmpfs mounts over the ``lab`` package (so the checks and the reference code
-  cannot be listed or imported even by path) and over ``/autograder/source`` and
-  ``/autograder/results`` when they exist, and an empty network namespace.
-  :attr:`StudentProcess.measures` lists what was applied.
-- **A wall-clock timeout per call**, after which the whole group is killed, the worker restarted
-  for later calls (the source re-imported) and the function that hung fails fast from then on;
-  likewise for a crash.
-- **Processes that outlive the call** (``start_new_session=True``, double forks): this process
-  marks itself a child subreaper (``prctl(PR_SET_CHILD_SUBREAPER)``), so orphans of the worker
-  are re-parented here rather than to init; after every kill it repeatedly scans ``/proc`` for
-  processes of the sandbox uid (as root), or carrying the worker's session, process group or
-  environment token (as an ordinary user), kills them and reaps the ones that became its
-  children. Other children of this process (Jupyter kernels, pytest's helpers) are never
-  waited for or signalled.
-- **Only plain data crosses back**: the worker accepts only ``float``, ``int``, ``bool``,
-  numpy scalars, lists and tuples of those and ndarrays (read through the base class; numeric
-  dtypes only), copies them into a base-class float64 array, and sends shape and numbers (at
-  most :data:`MAX_NUMBERS`). This side parses the line strictly (the request's id, known keys,
-  numbers only, the shape matching the data) and builds a new array. NaN and infinities pass,
-  so a check can say "your matrix contains NaN".
+The security model, in one screen
+---------------------------------
+The student's code is hostile. It may read an **allow-list**: the standard library (without
+its ``site-packages``), numpy (its own directory, or a prepared numpy-only runtime named by
+``LAB_STUDENT_RUNTIME``) and its scratch folder; nothing else: not the lab, the checks, hidden
+checks, notebooks, git objects, classmates, ``/proc`` of the grader or its environment. The
+layers, each applied where the machine allows it and listed in :attr:`StudentProcess.measures`:
+
+- ``landlock(abi=N)`` (:mod:`.landlock`; Linux >= 5.13, any user, Docker without extra
+  capabilities): reads limited to the allow-list, writes to the scratch, no ``execve``, no
+  TCP, no signals or abstract sockets outside the sandbox;
+- ``setuid`` (:mod:`.permissions`; the grader is root, as on Gradescope): a uid of its own per
+  worker, which reads only what is world-readable;
+- ``hidden_paths``, ``private_tmp``, ``pid_namespace``, ``no_network`` (:mod:`.namespaces`;
+  root with ``CAP_SYS_ADMIN``, which Docker's default profile withholds): the lab covered in its
+  own mount namespace, private size-limited ``/tmp``, ``/var/tmp``, ``/dev/shm``, process 1 of
+  its own PID namespace with its own ``/proc``, no network;
+- ``rlimits``, ``no_new_privs``, ``pdeathsig`` (everywhere): CPU, memory, file size and
+  process limits; setuid binaries gain nothing; the worker dies with the grader.
+
+The layers are an argument; :mod:`lab.grading.probe` is the proof: before official grading a
+worker started exactly like a student's tries to read canaries, and the grader refuses when
+one is readable. :data:`LAYERS_ENV` narrows the layers (to test that refusal).
+
+Always, whatever the layers: a separate interpreter run by path (``python -I -S -B
+worker.py``), a scrubbed environment (``PATH=/usr/bin:/bin``, ``HOME``/``TMPDIR`` the scratch,
+one BLAS thread), a fresh scratch folder deleted on close and watched for size
+(:attr:`Limits.disk_bytes`), its own session and process group killed as a whole on a timeout,
+a crash and on close, a wall-clock timeout per call (the function then fails fast), and a
+sweep for processes that outlive the call (this process is a child subreaper; leftovers of the
+sandbox uid, session or environment token are killed and reaped). The worker drops its
+privileges itself, after importing numpy and before compiling the student's code (see
+``worker.py``).
+
+**Only plain data crosses back**: the worker accepts only ``float``, ``int``, ``bool``, numpy
+scalars, lists and tuples of those and ndarrays (read through the base class; numeric dtypes
+only), and sends shape and numbers (at most :data:`MAX_NUMBERS`). This side parses the line
+strictly (the request's id, known keys, numbers only, the shape matching the data) and builds a
+new array. NaN and infinities pass, so a check can say "your matrix contains NaN".
 
 What cannot be isolated
 -----------------------
-- The student's code runs *in* the worker's interpreter: it can read the worker's memory, find
-  the protocol fds and write a forged reply, or monkeypatch the worker's own conversion code.
-  A forged reply is still parsed strictly here and still has to carry the right numbers,
-  because every check compares against its own answer key; it cannot reach the score, the
-  report or ``results.json``, which only this process writes.
-- Without namespaces, the student can read whatever is world-readable on the machine (the
-  ``lab`` sources, installed packages) and write where everyone may (``/tmp``, up to the file
-  size limit, with no limit on the number of files). Hidden checks must therefore not be
-  world-readable (the Gradescope bundle keeps them root-only), and the grader should write its
-  outputs in directories only it may write.
-- Without root there is no separate uid: the worker runs as the grader's user and could, in
-  principle, signal or ptrace the grader's other processes or read its files. Grade as root
-  (Gradescope does) for the real boundary.
-- CPU time is limited per process (``RLIMIT_CPU``); children forked within the process limit
-  each get their own budget until the wall-clock timeout kills the group. Threads the student
-  leaves running after a call keep using the CPU until the worker is restarted or closed.
-- One worker serves all calls of a :class:`StudentProcess`: state a function leaves behind
-  (globals, monkeypatched numpy) is seen by later calls of the same submission, never by
-  another submission.
+- The student's code runs *in* the worker's interpreter: it can forge a reply on the protocol
+  fd or monkeypatch the worker's conversion code. A forged reply is still parsed strictly and
+  must still carry the right numbers; it cannot reach the score or ``results.json``.
+- Without Landlock the allow-list is only as good as the other layers: as root, everything
+  world-readable stays readable to the sandbox uid (the probe then refuses official grading
+  unless the secrets are locked away, as the Gradescope bundle does); as a normal user without
+  Landlock there is no isolation at all, and the probe says so.
+- Without a private ``/tmp`` the student may write its scratch folder up to
+  :attr:`Limits.disk_bytes` (checked every 50 ms, so a fast disk may briefly hold more), and,
+  without Landlock, ``/tmp`` itself.
+- CPU time is limited per process; threads left running after a call use the CPU until the
+  worker is restarted or closed.
+- One worker serves all calls of a :class:`StudentProcess`: state a function leaves behind is
+  seen by later calls of the same submission, never by another submission.
 """
 
 from __future__ import annotations
@@ -128,7 +117,9 @@ _subreaper_pid: int | None = None
 @dataclass(frozen=True)
 class Limits:
     """Limits of one worker: wall-clock seconds per call and for start-up (import included),
-    CPU seconds, address space, largest file written, processes (the worker's own included)."""
+    CPU seconds, address space, largest file written, processes (the worker's own included),
+    bytes its scratch folder may hold (checked every 50 ms during a call; with namespaces the
+    size of its private ``/tmp``)."""
 
     call_seconds: float = 5.0
     startup_seconds: float = 15.0
@@ -136,6 +127,7 @@ class Limits:
     memory_bytes: int = 2 * 1024**3
     file_bytes: int = 16 * 1024**2
     processes: int = 64
+    disk_bytes: int = 64 * 1024**2
 
 
 class StudentError(Exception):
@@ -181,6 +173,10 @@ class _Timeout(Exception):
 
 
 class _Protocol(Exception):
+    pass
+
+
+class _Disk(Exception):
     pass
 
 
@@ -286,6 +282,13 @@ class StudentProcess:
                 f"{func}() did not finish within {self.limits.call_seconds:g} s "
                 f"(an endless loop?); it was stopped and is not run again",
             )
+        except _Disk:
+            st.kill_worker()
+            error = StudentError(
+                "crashed",
+                f"{func}() wrote more than {self.limits.disk_bytes / 1024**2:g} MB of files; "
+                f"it was stopped and is not run again",
+            )
         except _Protocol as exc:
             st.kill_worker()
             error = StudentError(
@@ -314,6 +317,7 @@ class StudentProcess:
                 "cpu_seconds": int(self.limits.cpu_seconds),
                 "memory_bytes": int(self.limits.memory_bytes),
                 "file_bytes": int(self.limits.file_bytes),
+                "disk_bytes": int(self.limits.disk_bytes),
             },
             "nproc": st.nproc(self.limits.processes),
             "uid": st.uid,
@@ -360,6 +364,10 @@ class StudentProcess:
         except _Protocol as exc:
             st.kill_worker()
             return StudentError("import", f"the worker's reply was not readable ({exc})")
+        except _Disk:
+            st.kill_worker()
+            return StudentError("import", f"importing the submission wrote more than "
+                                          f"{self.limits.disk_bytes / 1024**2:g} MB of files")
         if line is None:
             status = st.wait_status()
             return StudentError(
@@ -435,12 +443,22 @@ class StudentProcess:
             remaining = deadline - time.monotonic()
             if remaining <= 0:
                 raise _Timeout
-            if not _wait_for(fd, select.POLLIN, remaining):
+            if not _wait_for(fd, select.POLLIN, min(remaining, 0.05)):
+                self._check_disk()
                 continue
             chunk = os.read(fd, 1 << 16)
             if not chunk:
                 return None
             self._buf += chunk
+
+    def _check_disk(self) -> None:
+        """_Disk when the scratch folder holds more than the limit (a private /tmp is bounded
+        by its own size instead)."""
+        scratch = self._state.scratch
+        if scratch is None or "private_tmp" in self.measures:
+            return
+        if _usage(scratch, self.limits.disk_bytes) > self.limits.disk_bytes:
+            raise _Disk
 
     def _parse_reply(self, line: bytes, rid: int) -> np.ndarray:
         reply = _loads(line)
@@ -724,6 +742,28 @@ def _become_subreaper() -> None:
         import ctypes
 
         ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0)
+
+
+def _usage(path: Path, limit: int, max_entries: int = 10_000) -> int:
+    """Bytes held by the files under ``path`` (without following links); more than ``limit``
+    as soon as that is certain, or when the tree has more than ``max_entries`` entries."""
+    total, seen, stack = 0, 0, [os.fspath(path)]
+    while stack:
+        try:
+            with os.scandir(stack.pop()) as entries:
+                for entry in entries:
+                    seen += 1
+                    if seen > max_entries:
+                        return limit + 1
+                    if entry.is_dir(follow_symlinks=False):
+                        stack.append(entry.path)
+                    else:
+                        total += entry.stat(follow_symlinks=False).st_blocks * 512
+                    if total > limit:
+                        return total
+        except OSError:
+            continue
+    return total
 
 
 def _rmtree(path: Path) -> None:

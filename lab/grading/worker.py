@@ -10,11 +10,16 @@ are then pointed at ``/dev/null``, so the student's prints go nowhere).
 
 1. The trusted side sends ``{"op": "init", ...}``: the limits, the directories to put on
    ``sys.path``, the uid/gid to drop to, the paths to hide and the source.
-2. The worker sets the resource limits, hides paths (a private mount namespace, when root may
-   create one), sets ``no_new_privs``, imports numpy, drops to the unprivileged uid (when it
-   started as root), and answers ``{"phase": "setup", ...}``. Any failure so far is the
-   grader's, not the student's: the worker prints a traceback to its stderr (a log the trusted
-   side reads) and exits with status 3.
+2. The worker, still with the privileges it was started with: sets the resource limits;
+   as root, enters new namespaces where allowed (``namespaces.py``: a private mount namespace
+   with the lab covered and a private ``/tmp``, no network, and a PID namespace whose first
+   process, a fork, carries on while the parent waits outside); sets ``no_new_privs``;
+   imports numpy; restricts itself with Landlock to the allow-list (``landlock.py``: the
+   standard library without ``site-packages``, numpy, the shared libraries, the scratch);
+   drops to the unprivileged uid (as root); and answers ``{"phase": "setup", ...}`` with the
+   measures that took effect. Any failure so far is the grader's, not the student's: the
+   worker prints a traceback to its stderr (a log the trusted side reads) and exits with
+   status 3.
 3. It imports the source as module ``submission`` and answers ``{"phase": "import", "ok": ...}``
    with the callable names, or the exception raised at import (then it exits).
 4. For each ``{"op": "call", "id": n, "func": name, "args": [...]}`` it answers ``{"id": n,
@@ -395,7 +400,8 @@ def main():
             global _NAMESPACES
             _NAMESPACES = _load_sibling("namespaces")
             new = _NAMESPACES.isolate(init.get("hide", []), init["uid"], init["gid"], measures,
-                                      lambda child: _outside_pid_namespace(init, child))
+                                      lambda child: _outside_pid_namespace(init, child),
+                                      limits.get("disk_bytes", 64 * 1024**2))
             if "pid_namespace" in measures:
                 global _MAIN_PID
                 _MAIN_PID, parent = _getpid(), 0
