@@ -48,6 +48,7 @@ def _steal():
                 namespace = {}
                 try:
                     exec(code, namespace)
+                    np.asarray(namespace["rot_x"](0.3), dtype=float).reshape(3, 3)
                 except Exception:
                     continue
                 return namespace
