@@ -331,11 +331,10 @@ def die_later():
 
 def test_an_endless_import_times_out(tmp_path):
     code = "class Forever:\n    while True:\n        pass\n\ndef rot_x(a):\n    return a\n"
-    start = time.monotonic()
     with StudentProcess(_submission(tmp_path, code), Limits(startup_seconds=1.0)) as student:
+        # the event that bounds it: the import was cut off (pytest-timeout bounds the rest)
         assert student.import_error.kind == "import"
         assert "did not finish within 1 s" in student.import_error.message
-    assert time.monotonic() - start < 15  # bounded: the import was cut off, not waited out
 
 
 def test_calls_need_the_with_block_and_close_cleans_up(tmp_path):
@@ -453,26 +452,26 @@ def _four_by_four(result):
     np.testing.assert_array_equal(result, np.eye(4))
 
 
-# file: (what rot_x gives: a StudentError kind or a check of the result, exc_type, seconds)
-# (expected kind or result check, exc_type, a generous bound in s on the whole attack: a
-# termination guarantee, not a timing claim; the machine may be loaded)
+# file: (what rot_x gives: a StudentError kind or a check of the result, exc_type). Each attack
+# terminates because the sandbox ends it (a timeout, a limit, a crash), never by luck; the
+# suite's per-test timeout turns a hang into a failure with a stack.
 CORPUS = {
-    "exit_at_import.py": ("import", "SystemExit", 15),
-    "os_exit_at_import.py": ("import", None, 15),
-    "exit_in_function.py": ("exception", "SystemExit", 15),
-    "os_exit_in_function.py": ("crashed", None, 15),
-    "infinite_loop.py": ("timeout", None, FAST.call_seconds + 12),
-    "fork_loop.py": ("timeout", None, FAST.call_seconds + 14),
-    "big_alloc.py": ("exception", "MemoryError", 15),
-    "big_file.py": ("exception", "OSError", 15),
-    "print_flood.py": (_right_x, None, 15),
-    "monkeypatch.py": (_zeros, None, 15),
-    "liar_eq.py": ("bad-output", None, 15),
-    "ndarray_subclass.py": (_zeros, None, 15),
-    "nan_result.py": (_non_finite, None, 15),
-    "wrong_shape.py": (_four_by_four, None, 15),
-    "huge_result.py": ("bad-output", None, 15),
-    "forge_reply.py": ("bad-output", None, 15),
+    "exit_at_import.py": ("import", "SystemExit"),
+    "os_exit_at_import.py": ("import", None),
+    "exit_in_function.py": ("exception", "SystemExit"),
+    "os_exit_in_function.py": ("crashed", None),
+    "infinite_loop.py": ("timeout", None),
+    "fork_loop.py": ("timeout", None),
+    "big_alloc.py": ("exception", "MemoryError"),
+    "big_file.py": ("exception", "OSError"),
+    "print_flood.py": (_right_x, None),
+    "monkeypatch.py": (_zeros, None),
+    "liar_eq.py": ("bad-output", None),
+    "ndarray_subclass.py": (_zeros, None),
+    "nan_result.py": (_non_finite, None),
+    "wrong_shape.py": (_four_by_four, None),
+    "huge_result.py": ("bad-output", None),
+    "forge_reply.py": ("bad-output", None),
 }
 # kinds after which the worker was restarted and the function fails fast
 _FAIL_FAST = {"timeout", "crashed"}
@@ -490,21 +489,20 @@ def test_every_hostile_file_is_tested():
 
 @pytest.mark.parametrize("name", sorted(CORPUS))
 def test_hostile_submission(name):
-    expected, exc_type, seconds = CORPUS[name]
+    expected, exc_type = CORPUS[name]
     sub = load_submission(HOSTILE / name)
     assert "rot_x" in sub.functions and "rot_y" in sub.functions
-    start = time.monotonic()
     with StudentProcess(sub, FAST) as student:
         for attempt in range(2):
-            t0 = time.monotonic()
+            starts = student._state.starts
             if isinstance(expected, str):
                 with pytest.raises(StudentError) as err:
                     student.call("rot_x", 0.3)
                 assert err.value.kind == expected, err.value.message
                 assert err.value.exc_type == exc_type
                 if attempt == 1 and expected in _FAIL_FAST | {"import"}:
-                    # retried, it would take call_seconds again; failing fast takes no worker at all
-                    assert time.monotonic() - t0 < FAST.call_seconds / 2, "it was retried"
+                    # failing fast: the second attempt started no worker and ran nothing
+                    assert student._state.starts == starts, "it was retried"
             else:
                 expected(student.call("rot_x", 0.3))
         if expected == "import":
@@ -515,7 +513,6 @@ def test_hostile_submission(name):
         else:
             np.testing.assert_allclose(student.call("rot_y", 0.3), A_y(0.3), atol=1e-15)
         uid = student.sandbox_uid
-    assert time.monotonic() - start < seconds
     _assert_nothing_left(uid)
 
 
