@@ -3,15 +3,19 @@
 - one exercise: ``python -m lab grade solution.py --exercise N`` as a fresh process (process
   start, pytest, the sandboxed student process and MuJoCo answer keys included), best of 3;
 - a class: 50 submissions (the reference solution and the wrong-submission corpus, each wrong
-  file appended to the solution as the corpus tests do) with ``--jobs 2 --csv``.
+  file appended to the solution as the corpus tests do) with ``--jobs 2 --csv``;
+- the isolation's cost: one worker start (interpreter, numpy, the layers, the import of the
+  submission and one call), median of 15, with each set of layers in the same process run.
 
-Target on this 2-core machine: one exercise under 2 s. Run with
+Targets on this 2-core machine: one exercise under 2 s, a class of 50 under 60 s. Run with
 ``python benchmarks/bench_grade.py [--class-size N] [--jobs J]``.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -30,11 +34,48 @@ def run(args: list[str]) -> float:
     return time.perf_counter() - t0
 
 
+def worker_start(layers: str | None, repeat: int = 15) -> float:
+    """Median seconds to start a sandboxed worker with ``layers`` and make one call."""
+    from lab.grading.sandbox import LAYERS_ENV, StudentProcess
+    from lab.grading.source import load_submission
+
+    submission = load_submission(SOLUTION)
+    saved = os.environ.get(LAYERS_ENV)
+    times = []
+    try:
+        if layers is None:
+            os.environ.pop(LAYERS_ENV, None)
+        else:
+            os.environ[LAYERS_ENV] = layers
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            with StudentProcess(submission) as student:
+                student.call("rot_x", 0.3)
+            times.append(time.perf_counter() - t0)
+    finally:
+        if saved is None:
+            os.environ.pop(LAYERS_ENV, None)
+        else:
+            os.environ[LAYERS_ENV] = saved
+    return statistics.median(times)
+
+
+def isolation_overhead() -> None:
+    print("one worker start + one call, median of 15 (the isolation's cost):")
+    bare = worker_start("")
+    print(f"  no layers (rlimits only):      {bare * 1e3:6.1f} ms")
+    for label, layers in (("uid", "uid"), ("landlock", "landlock"),
+                          ("every layer this machine has", None)):
+        t = worker_start(layers)
+        print(f"  {label + ':':30s} {t * 1e3:6.1f} ms  (+{(t - bare) * 1e3:5.1f} ms)")
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--class-size", type=int, default=50)
     parser.add_argument("--jobs", type=int, default=2)
     args = parser.parse_args(argv)
+    isolation_overhead()
     print("one exercise, `python -m lab grade solution.py --exercise N`, best of 3:")
     for n in range(1, 6):
         best = min(run(["grade", str(SOLUTION), "--exercise", str(n)]) for _ in range(3))
@@ -50,7 +91,8 @@ def main(argv=None) -> None:
                        str(Path(tmp) / "grades.csv")])
         rows = (Path(tmp) / "grades.csv").read_text(encoding="utf-8").count("\n") - 1
     print(f"a class of {args.class_size} (all exercises), --jobs {args.jobs}: {seconds:.1f} s "
-          f"({seconds / args.class_size:.2f} s per submission; {rows} gradebook rows)")
+          f"({seconds / args.class_size:.2f} s per submission; {rows} gradebook rows; "
+          f"target < 60 s)")
 
 
 if __name__ == "__main__":
