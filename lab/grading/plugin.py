@@ -10,8 +10,9 @@ A check is a pytest test in ``lab/grading/checks/test_ex<N>_*.py`` (or in an ins
     def test_rot_x_matches_mujoco(student, cases):
         for a in (0.0, 0.3, -2.0):
             got = student.call("rot_x", a)
-            cases.check(np.allclose(got, rot_x(a)), input={"alpha": a}, expected=rot_x(a),
-                        got=got, mistake=diagnose(...))
+            cases.check(np.allclose(got, rot_x(a), atol=1e-6), input={"alpha": a},
+                        expected=rot_x(a), got=got, mistake=diagnose(...),
+                        func="rot_x", tol=1e-6)    # a value case: constants earn nothing
 
 Options: ``--submission PATH`` (the file to grade), ``--lab-results PATH`` (the raw results as
 JSON), ``--exercise N`` (repeatable), ``--hidden-dir DIR`` (more check files, hidden by
@@ -22,10 +23,35 @@ Markers: ``points(p)`` (required on every check: its maximum score), ``exercise(
 ``test_ex<N>_`` file name), ``hidden`` (Gradescope visibility "after_published"; the terminal
 report shows its score only; ``hidden(False)`` makes a check of ``--hidden-dir`` visible).
 
-Scoring: a check scores points × passed cases / cases; 0 when it could not run (its setup
-failed, a :class:`~lab.grading.sandbox.StudentError` escaped, ``cases.require`` failed, the
-check raised anything but an assertion) or when it failed with no case recorded; full points
-when it passed, with or without cases. A check that recorded a failing case fails.
+Scoring: a check scores points × credit / cases, where each case recorded through ``cases``
+earns a credit between 0 and 1 by one of three rules, so that a function that ignores its input
+(returns a constant, its argument, always True, always raises) earns nothing:
+
+- a **plain** case, ``cases.check(ok, …)`` without ``func=``: 1 when it passed;
+- a **value** case, ``cases.check(ok, func=f, key=k, tol=t, …)``: 1 when it passed *and* the
+  same function ``f`` passed another case of this check whose answer ``k`` is different, i.e.
+  further apart than any one result can be from both within the tolerance ``t``
+  (max |k₁ − k₂| > t·max(1, |k₁|) + t·max(1, |k₂|); a string key such as "raises" differs from
+  every array). A constant can only be within the tolerance of answers that are all the same,
+  so its passes earn nothing; a correct function passes cases with many answers. ``key``
+  defaults to ``expected``. A check that tests a *property* (AᵀA = I, D · D⁻¹ = I, a tool point
+  consistent with the frames) must fold the value into ``ok`` (the property case passes only
+  when the value matches the answer key), since constants have properties too;
+- a **predicate** case, ``cases.classify(ok, want=w, func=f, …)`` (``w``: the true class,
+  ``ok``: the answer was right): the n cases of ``f`` in the check together earn
+  n × max(0, TPR + TNR − 1), TPR the share of ``want=True`` cases answered right, TNR that of
+  ``want=False`` (Youden's J). Answering one class only, or at random, earns nothing; a few
+  errors cost in proportion to their class. Both classes must be present.
+
+A check scores 0 when it could not run (its setup failed, a
+:class:`~lab.grading.sandbox.StudentError` escaped, ``cases.require`` failed, the check raised
+anything but an assertion) or when it failed with no case recorded; full points when it passed,
+with or without cases. A check with a failing or an uncredited case fails.
+
+Workers: the visible checks run first, all in one student process; the hidden ones after them,
+in a **fresh** process started once the visible one is closed, so that nothing a hidden check
+passes to the student's code (recorded in a global or a file) can come back in a visible
+check's feedback. The results keep the collection order.
 
 The results file is a JSON list, one entry per check in collection order: ``name``,
 ``exercise``, ``points``, ``score``, ``status`` ("passed" / "failed"), ``visibility``
@@ -41,6 +67,7 @@ import json
 import math
 import re
 from dataclasses import dataclass
+from fractions import Fraction
 from pathlib import Path
 
 import pytest
@@ -220,8 +247,9 @@ def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config
             keep.append(item)
     if drop:
         config.hook.pytest_deselected(items=drop)
-        items[:] = keep
-    state.items = list(keep)
+    state.items = list(keep)  # the results keep the collection order
+    # run the visible checks first: the hidden ones get a fresh worker after them (``student``)
+    items[:] = sorted(keep, key=lambda item: item.stash[_CHECK].visibility == HIDDEN)
     state.collected = True
 
 
@@ -237,51 +265,187 @@ def pytest_collection_finish(session: pytest.Session) -> None:
 # ---------------------------------------------------------------------------- fixtures
 
 
+@dataclass(frozen=True)
+class _Case:
+    ok: bool
+    func: str | None        # None: a plain case
+    key: object = None      # value cases: the answer (a float array or a string)
+    tol: float = 0.0
+    want: bool | None = None  # predicate cases: the true class
+
+
+_CLASSES = ("cases whose answer is True", "cases whose answer is False")
+
+
 class Cases:
     """The cases one check compares, for partial credit (the ``cases`` fixture).
 
-    ``check(ok, input=, expected=, got=, frame=, mistake=, note=)`` records one case and
-    returns ``ok``; ``require(ok, message)`` fails the whole check (score 0) unless ``ok``.
-    The check scores points × passed / total; the feedback shows the first failing case.
+    ``check(ok, input=, expected=, got=, frame=, mistake=, note=, func=, key=, tol=)`` records
+    one case and returns ``ok`` (with ``func``: a value case of that function, credited only
+    when the function also passed a case with another answer ``key``, default ``expected``);
+    ``classify(ok, want=, func=, classes=, …)`` records one case of a predicate (scored with
+    Youden's J over the function's cases); ``require(ok, message)`` fails the whole check (score
+    0) unless ``ok``. See the module doc for the rules. The feedback shows the first failing
+    case and says why passed cases earned less than full credit.
     """
 
     def __init__(self) -> None:
-        self.total = 0
-        self.passed = 0
+        self.records: list[_Case] = []
         self.first_failure: str | None = None
         self.first_failure_index = 0
         self.required: str | None = None
+        self._classes: dict[str, tuple[str, str]] = {}
+
+    @property
+    def total(self) -> int:
+        return len(self.records)
+
+    @property
+    def passed(self) -> int:
+        return sum(c.ok for c in self.records)
 
     @property
     def failed(self) -> int:
         return self.total - self.passed
 
     def check(self, ok, *, input=None, expected=None, got=None, frame=None, mistake=None,
-              note=None) -> bool:
+              note=None, func: str | None = None, key=None, tol: float = 1e-6) -> bool:
         ok = _truth(ok, "cases.check")
-        self.total += 1
-        if ok:
-            self.passed += 1
-        elif self.first_failure is None:
+        if func is None:
+            record = _Case(ok, None)
+        else:
+            record = _Case(ok, str(func), _key(expected if key is None else key), float(tol))
+        self._record(record, input, expected, got, frame, mistake, note)
+        return ok
+
+    def classify(self, ok, *, want: bool, func: str, input=None, expected=None, got=None,
+                 mistake=None, note=None, classes: tuple[str, str] | None = None) -> bool:
+        """One case of the predicate ``func``: ``want`` the true class, ``ok`` whether the
+        student's answer was right. ``classes`` names the two classes in the feedback
+        (for want True, for want False)."""
+        ok = _truth(ok, "cases.classify")
+        if classes is not None:
+            self._classes[str(func)] = (str(classes[0]), str(classes[1]))
+        self._record(_Case(ok, str(func), want=bool(want)), input, expected, got, None,
+                     mistake, note)
+        return ok
+
+    def _record(self, record: _Case, input, expected, got, frame, mistake, note) -> None:
+        self.records.append(record)
+        if not record.ok and self.first_failure is None:
             self.first_failure_index = self.total
             self.first_failure = _describe_case(input, expected, got, frame, mistake, note)
-        return ok
 
     def require(self, ok, message: str) -> None:
         if not _truth(ok, "cases.require"):
             self.required = str(message)
             pytest.fail(str(message), pytrace=False)
 
+    # -- scoring ---------------------------------------------------------------------------------
+
+    def _groups(self, predicate: bool) -> dict[str, list[_Case]]:
+        groups: dict[str, list[_Case]] = {}
+        for c in self.records:
+            if c.func is not None and (c.want is not None) == predicate:
+                groups.setdefault(c.func, []).append(c)
+        return groups
+
+    def _uncredited(self) -> dict[str, int]:
+        """{function: its passed value cases that earn nothing (no passed other answer)}."""
+        out = {}
+        for func, group in self._groups(predicate=False).items():
+            passed = [c for c in group if c.ok]
+            lone = sum(not any(_differ(c, d) for d in passed) for c in passed)
+            if lone:
+                out[func] = lone
+        return out
+
+    def _youden(self) -> dict[str, tuple[int, int, int, int, Fraction]]:
+        """{predicate: (right True cases, True cases, right False cases, False cases, J)}."""
+        out = {}
+        for func, group in self._groups(predicate=True).items():
+            pos = [c for c in group if c.want]
+            neg = [c for c in group if not c.want]
+            if not pos or not neg:
+                raise ValueError(f"the predicate cases of {func} need both classes (want=True "
+                                 f"and want=False); got only want={bool(pos)}")
+            tp, tn = sum(c.ok for c in pos), sum(c.ok for c in neg)
+            j = max(Fraction(0), Fraction(tp, len(pos)) + Fraction(tn, len(neg)) - 1)
+            out[func] = (tp, len(pos), tn, len(neg), j)
+        return out
+
+    def credit(self) -> Fraction:
+        """The cases' credit, between 0 and :attr:`total` (see the module doc)."""
+        plain = sum(c.ok for c in self.records if c.func is None)
+        values = sum(c.ok for c in self.records if c.func is not None and c.want is None)
+        values -= sum(self._uncredited().values())
+        predicates = sum(((tp_n + tn_n) * j for _, tp_n, _, tn_n, j in self._youden().values()),
+                         Fraction(0))
+        return Fraction(plain + values) + predicates
+
     def feedback(self) -> str:
+        lines = []
         if not self.failed:
-            return f"All {self.total} cases passed." if self.total else ""
-        lines = [f"{self.passed} of {self.total} cases passed. The first that failed "
-                 f"(case {self.first_failure_index}):"]
-        lines += ["  " + line for line in (self.first_failure or "").splitlines()]
-        if self.failed > 1:
-            others = self.failed - 1
-            lines.append(f"({others} more case{'s' if others > 1 else ''} failed.)")
+            if self.total:
+                lines.append(f"All {self.total} cases passed.")
+        else:
+            lines = [f"{self.passed} of {self.total} cases passed. The first that failed "
+                     f"(case {self.first_failure_index}):"]
+            lines += ["  " + line for line in (self.first_failure or "").splitlines()]
+            if self.failed > 1:
+                others = self.failed - 1
+                lines.append(f"({others} more case{'s' if others > 1 else ''} failed.)")
+        for func, lone in self._uncredited().items():
+            lines.append(
+                f"{lone} passed case{'s' if lone > 1 else ''} of {func}() earn{'s' * (lone == 1)} "
+                f"nothing: {func}() got no case with another answer right, so "
+                f"{'these cases' if lone > 1 else 'this case'} would pass with a function that "
+                f"returns a constant (a right answer counts where the function also tells "
+                f"inputs with other answers apart).")
+        for func, (tp, p, tn, n, j) in self._youden().items():
+            if tp < p or tn < n:
+                yes, no = self._classes.get(func, _CLASSES)
+                lines.append(
+                    f"{func}(): right on {tp} of {p} {yes} and {tn} of {n} {no}; a predicate "
+                    f"earns TPR + TNR − 1 = {tp}/{p} + {tn}/{n} − 1 = {_fraction(j)} of its "
+                    f"cases (at least 0), so that answering one class only earns nothing.")
         return "\n".join(lines)
+
+
+def _fraction(x: Fraction) -> str:
+    return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+def _key(value):
+    """A value case's answer for comparing answers: a float array, else its text."""
+    if isinstance(value, str) or value is None:
+        return value
+    try:
+        import numpy as np
+
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        return repr(value)
+    return arr
+
+
+def _differ(a: _Case, b: _Case) -> bool:
+    """Whether no one result can be within the tolerance of both answers."""
+    x, y = a.key, b.key
+    if isinstance(x, str) or isinstance(y, str) or x is None or y is None:
+        return not (isinstance(x, str) and isinstance(y, str) and x == y) and \
+            not (x is None and y is None)
+    import numpy as np
+
+    if x.shape != y.shape:
+        return True
+    if x.size == 0:
+        return False
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        return not np.array_equal(x, y, equal_nan=True)
+    scale_x = max(1.0, float(np.max(np.abs(x))))
+    scale_y = max(1.0, float(np.max(np.abs(y))))
+    return float(np.max(np.abs(x - y))) > a.tol * scale_x + b.tol * scale_y
 
 
 def _truth(ok, where: str) -> bool:
@@ -314,30 +478,77 @@ def cases(request: pytest.FixtureRequest) -> Cases:
     return recorder
 
 
-@pytest.fixture(scope="session")
-def student(request: pytest.FixtureRequest):
-    """The student's functions in their isolated process, started once for the run:
-    ``student.call("rot_x", 0.3)``."""
-    path = request.config.getoption("submission")
-    if not path:
-        pytest.fail("no submission to grade: give --submission PATH", pytrace=False)
-    from lab.grading.sandbox import Limits, StudentProcess
-    from lab.grading.source import load_submission
+class _Workers:
+    """The student processes of a run: one per phase (visible, then hidden), never shared.
 
-    raw = request.config.getoption("lab_limits")
-    limits = Limits(**json.loads(raw)) if raw else Limits()
+    A check asks for the process of its visibility; when that is not the current one, the
+    current process is closed first and a fresh one started, so the hidden checks' inputs never
+    reach the process that answers the visible checks (and the other way round). A start-up
+    failure is kept and raised again for every check of that phase.
+    """
+
+    def __init__(self, config: pytest.Config, session: pytest.Session):
+        self.config = config
+        self.session = session
+        self.phase: str | None = None
+        self.process = None
+        self.error: BaseException | None = None
+
+    def get(self, phase: str):
+        if phase != self.phase:
+            self.close()
+            self.phase = phase
+            self.error = None
+            try:
+                self.process = self._start()
+            except (Exception, pytest.fail.Exception) as exc:
+                self.error = exc
+        if self.error is not None:
+            raise self.error
+        return self.process
+
+    def _start(self):
+        path = self.config.getoption("submission")
+        if not path:
+            pytest.fail("no submission to grade: give --submission PATH", pytrace=False)
+        from lab.grading.sandbox import Limits, StudentProcess
+        from lab.grading.source import load_submission
+
+        raw = self.config.getoption("lab_limits")
+        limits = Limits(**json.loads(raw)) if raw else Limits()
+        try:
+            process = StudentProcess(load_submission(path), limits)
+            process.__enter__()
+        except Exception as exc:
+            if not _is_student_error(exc):  # the grader's failure, not the student's: stop
+                self.session.shouldstop = (f"the grader could not start the student's "
+                                           f"process: {type(exc).__name__}: {exc}")
+            raise
+        return process
+
+    def close(self) -> None:
+        process, self.process = self.process, None
+        if process is not None:
+            process.__exit__(None, None, None)
+
+
+@pytest.fixture(scope="session")
+def _lab_workers(request: pytest.FixtureRequest):
+    workers = _Workers(request.config, request.session)
     try:
-        process = StudentProcess(load_submission(path), limits)
-        process.__enter__()
-    except Exception as exc:
-        if not _is_student_error(exc):  # the grader's failure, not the student's: stop the run
-            request.session.shouldstop = (f"the grader could not start the student's process: "
-                                          f"{type(exc).__name__}: {exc}")
-        raise
-    try:
-        yield process
+        yield workers
     finally:
-        process.__exit__(None, None, None)
+        workers.close()
+
+
+@pytest.fixture
+def student(request: pytest.FixtureRequest, _lab_workers: _Workers):
+    """The student's functions in their isolated process: ``student.call("rot_x", 0.3)``.
+
+    One process serves all the visible checks; the hidden checks get a fresh one, started
+    after the visible one is closed (see :class:`_Workers`)."""
+    check = request.node.stash.get(_CHECK, None)
+    return _lab_workers.get(check.visibility if check is not None else VISIBLE)
 
 
 # ---------------------------------------------------------------------------- scoring
@@ -370,13 +581,24 @@ def _error_text(excinfo: pytest.ExceptionInfo, stage: str) -> str:
     return _short(f"The check could not {stage}: {excinfo.typename}: {exc}")
 
 
+def _case_score(points: float, cases: Cases) -> tuple[float, bool]:
+    """(points × credit / cases, whether every case earned its full credit)."""
+    credit = cases.credit()
+    score = Fraction(points) * credit / cases.total
+    return round(min(points, float(score)), 6), credit == cases.total
+
+
 def _score(check: _Check, cases: Cases | None, excinfo) -> _Outcome | None:
     points = check.points
     if excinfo is None:
-        if cases is not None and cases.failed:
-            score = min(points, points * cases.passed / cases.total)
-            return _Outcome(round(score, 6), "failed", cases.feedback())
-        return _Outcome(points, "passed", cases.feedback() if cases is not None else "")
+        if cases is None or not cases.total:
+            return _Outcome(points, "passed", cases.feedback() if cases is not None else "")
+        try:
+            score, full = _case_score(points, cases)
+        except ValueError as exc:  # the check's own mistake (a predicate with one class)
+            return _Outcome(0.0, "failed", f"The check could not finish: {exc}")
+        return _Outcome(points if full else score, "passed" if full else "failed",
+                        cases.feedback())
     if excinfo.errisinstance(pytest.skip.Exception):
         return None
     exc = excinfo.value
@@ -387,9 +609,12 @@ def _score(check: _Check, cases: Cases | None, excinfo) -> _Outcome | None:
     if isinstance(exc, (AssertionError, pytest.fail.Exception)):
         message = _error_text(excinfo, "finish")
         if cases is not None and cases.total:
-            score = min(points, points * cases.passed / cases.total)
-            text = cases.feedback() if cases.failed else ""
-            return _Outcome(round(score, 6), "failed", "\n".join(filter(None, [text, message])))
+            try:
+                score, full = _case_score(points, cases)
+            except ValueError as error:
+                return _Outcome(0.0, "failed", f"The check could not finish: {error}")
+            text = "" if full else cases.feedback()
+            return _Outcome(score, "failed", "\n".join(filter(None, [text, message])))
         return _Outcome(0.0, "failed", message)
     return _Outcome(0.0, "failed", _error_text(excinfo, "finish"))
 

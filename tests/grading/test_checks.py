@@ -6,9 +6,10 @@ Oracles:
   lab), and two correct but unusual ones (``lists_math.py``: lists and ``math`` only;
   ``float32.py``: float32 results) must score full marks on every check;
 - the corpus ``wrong/``: each file is the reference with one function replaced by a common
-  mistake (the file is appended to the reference, so its definitions win). Each must lose
-  points on exactly the checks that depend on the broken function, and the feedback of the
-  check aimed at that function must name the mistake;
+  mistake (the file is appended to the reference, so its definitions win). Each must score
+  exactly the share of each check derived by hand from the check's cases and the plugin's
+  scoring rules (the table :data:`WRONG`, with the reason for each number), and the feedback of
+  the check aimed at that function must name the mistake;
 - ``diagnose`` on direct inputs: each mistake model built here from its definition (a
   transpose, ``np.radians``, the product in the reverse order, another Euler sequence, Spong's
   matrix from ``lab.dh``, …) must be named, and a correct result must not be.
@@ -22,6 +23,7 @@ from __future__ import annotations
 
 import ast
 import math
+from fractions import Fraction as F
 from pathlib import Path
 
 import numpy as np
@@ -54,55 +56,174 @@ CHECKS_DIR = Path(answers.__file__).resolve().parent
 CHECK_MODULES = ["test_ex1_rotations", "test_ex2_euler", "test_ex3_homogeneous", "test_ex4_dh",
                  "test_ex5_rrr"]
 
-_DH_RRR = {"test_dh_link_transform", "test_dh_link_transform_hidden", "test_rrr_frames",
-           "test_rrr_tool_point", "test_rrr_hidden"}
-_RRR = {"test_rrr_frames", "test_rrr_tool_point", "test_rrr_hidden"}
-
 #: wrong/<file>.py -> (the check aimed at the mistake, words its feedback must contain,
-#: every check that must lose points: the aimed one and those using the broken function).
+#: {check: the share of its points it must score, credit / cases}). A check not listed keeps
+#: full marks. Each share is derived from the check's cases (listed in its docstring) and the
+#: scoring rules of lab.grading.plugin: a value case counts when the mistake is invisible there
+#: *and* the function passes another case with a different answer; a lone pass (or passes that
+#: all expect the same matrix, say I) earns nothing, as a constant would. Predicates earn
+#: TPR + TNR − 1 of their cases. The special inputs are SPECIAL (ex1: 0, ±π/2, π, π/6, −3π/4),
+#: ZXZ_SPECIAL, the Cardan specials, the DH SPECIAL sets × θ ∈ {0, π/2, random} and SPECIAL_Q
+#: (ex5: 0, (π/2,0,0), (0,π/2,0), (0,0,π/2), (−π/2,−π/2,−π/2), RRR_Q); random inputs are
+#: generic, so a mistake shows there.
 WRONG = {
-    "transposed_rot_z": ("test_rot_z", ["transpose", "−sin γ in row 1, column 2"],
-                         {"test_rot_z", "test_elementary_hidden", "test_matrix_from_euler_zxz",
-                          "test_matrix_from_cardan_xyz", "test_euler_hidden_angles"} | _DH_RRR),
-    "degrees": ("test_rot_y", ["degrees"],
-                {"test_rot_y", "test_elementary_hidden", "test_matrix_from_cardan_xyz",
-                 "test_euler_hidden_angles"}),
-    "non_orthonormal": ("test_rot_x", ["orthonormal", "row 2, column 3"],
-                        {"test_rot_x", "test_elementary_key_property", "test_elementary_hidden",
-                         "test_matrix_from_euler_zxz", "test_matrix_from_cardan_xyz",
-                         "test_euler_hidden_angles", "test_dh_link_transform",
-                         "test_dh_link_transform_hidden", "test_rrr_frames", "test_rrr_hidden"}),
-    "is_rotation_no_det": ("test_is_rotation_matrix", ["det R = −1"],
-                           {"test_is_rotation_matrix", "test_elementary_hidden"}),
-    "reversed_euler": ("test_matrix_from_euler_zxz", ["reverse order", "A_z(φ) A_x(ϑ) A_z(ψ)"],
-                       {"test_matrix_from_euler_zxz", "test_euler_hidden_angles"}),
-    "zyz_sequence": ("test_matrix_from_euler_zxz", ["Z-Y-Z", "sequence"],
-                     {"test_matrix_from_euler_zxz", "test_euler_hidden_angles"}),
-    "transposed_euler": ("test_matrix_from_euler_zxz", ["transpose", "erratum 3"],
-                         {"test_matrix_from_euler_zxz", "test_euler_hidden_angles"}),
-    "cardan_reversed": ("test_matrix_from_cardan_xyz", ["reverse order"],
-                        {"test_matrix_from_cardan_xyz", "test_euler_hidden_angles"}),
-    "theta_negative": ("test_euler_zxz_from_matrix", ["outside [0, π]"],
-                       {"test_euler_zxz_from_matrix", "test_euler_hidden_angles"}),
-    "no_singular_branch": ("test_euler_zxz_from_matrix_singular", ["singular", "φ = 0"],
-                           {"test_euler_zxz_from_matrix_singular"}),
-    "rates_reversed": ("test_euler_zxz_rates", ["reverse order", "erratum 4"],
-                       {"test_euler_zxz_rates", "test_euler_rates_hidden"}),
-    "rates_world_omega": ("test_euler_zxz_rates", ["body frame K"],
-                          {"test_euler_zxz_rates", "test_euler_rates_hidden"}),
-    "rates_exact_zero": ("test_euler_zxz_rates_singular", ["raise ValueError", "sin π"],
-                         {"test_euler_zxz_rates_singular", "test_euler_rates_hidden"}),
-    "homogeneous_transposed": ("test_homogeneous", ["transpose", "bottom row"],
-                               {"test_homogeneous", "test_homogeneous_hidden"} | _DH_RRR),
-    "invert_unrotated": ("test_invert_homogeneous", ["−Aᵀ r"],
-                         {"test_invert_homogeneous", "test_homogeneous_hidden"}),
-    "standard_dh": ("test_dh_link_transform", ["standard DH", "Rot_x(α_{i-1})"], _DH_RRR),
-    "swapped_a_d": ("test_dh_link_transform", ["swapped a and d"], _DH_RRR),
-    "alpha_sign": ("test_dh_link_transform", ["sign of α"], _DH_RRR),
-    "table_alpha_sign": ("test_rrr_dh_table", ["sign of α_1"], {"test_rrr_dh_table"} | _RRR),
-    "links_not_chained": ("test_rrr_frames", ["link transforms"], _RRR),
-    "missing_tool": ("test_rrr_tool_point", ["tool offset is missing", "erratum 9"],
-                     {"test_rrr_tool_point", "test_rrr_hidden"}),
+    # rot_z returns A_zᵀ: invisible where sin γ = 0 (A_z symmetric)
+    "transposed_rot_z": ("test_rot_z", ["transpose", "−sin γ in row 1, column 2"], {
+        "test_rot_z": F(2, 12),               # γ = 0 and π: I and diag(−1, −1, 1) differ
+        "test_elementary_key_property": F(12, 18),  # rot_z's 6 property cases need A_z right
+        "test_elementary_hidden": F(16 + 3, 27),  # rot_z right at ±1e-7 and 2π only, all ≈ I:
+                                              # no contrast; rot_x, rot_y 16, predicate 3
+        "test_matrix_from_euler_zxz": F(2, 16),  # ψ, φ ∈ {0}: (0,0,0) and (0,π/2,0)
+        "test_matrix_from_cardan_xyz": F(3, 13),  # γ = 0: (0,0,0), (π/2,0,0), (0,π/2,0)
+        "test_euler_hidden_angles": F(2, 10),   # only the 2 euler_zxz_from_matrix cases
+        "test_dh_link_transform": F(10, 30),  # θ = 0 for each of the 10 sets
+        "test_dh_link_transform_hidden": F(0, 5),   # random θ
+        "test_rrr_frames": F(0, 16),          # only q = 0 (sin q_i = 0 for all i): a lone pass
+        "test_rrr_tool_point": F(0, 14),      # only q = 0 again (P needs sin q1·X = 0, Z = 0)
+        "test_rrr_hidden": F(0, 10),          # random q; consistency needs the right point
+    }),
+    # rot_y(β) computes with np.radians(β): right at β = 0 only
+    "degrees": ("test_rot_y", ["degrees"], {
+        "test_rot_y": F(0, 12),               # β = 0 alone: a lone pass earns nothing
+        "test_elementary_key_property": F(12, 18),  # rot_y's 6 cases at random angles
+        "test_elementary_hidden": F(16 + 3, 27),  # rot_y right at ±1e-7 (≈ I) only
+        "test_matrix_from_cardan_xyz": F(3, 13),  # β = 0: (0,0,0), (π/2,0,0), (0,0,π/2)
+        "test_euler_hidden_angles": F(6, 10),   # Z-X-Z 4 and from_matrix 2; Cardan 4 fail
+    }),
+    # rot_x has +sin α at (2, 3): right where sin α = 0
+    "non_orthonormal": ("test_rot_x", ["orthonormal", "row 2, column 3"], {
+        "test_rot_x": F(2, 12),               # α = 0 and π
+        "test_elementary_key_property": F(12, 18),
+        "test_elementary_hidden": F(16 + 3, 27),  # rot_x right at ±1e-7 and 2π, all ≈ I
+        "test_matrix_from_euler_zxz": F(5, 16),  # ϑ = 0 or π: (0,0,0), (π/2,0,0), (0,0,π/2),
+                                              # (0.3,0,−0.2), (0.3,π,−0.2)
+        "test_matrix_from_cardan_xyz": F(3, 13),  # α = 0: (0,0,0), (0,π/2,0), (0,0,π/2)
+        "test_euler_hidden_angles": F(2, 10),   # the 2 from_matrix cases
+        "test_dh_link_transform": F(9, 30),   # sets with α ∈ {0, π}: (0,0,0), (0,.4,0),
+                                              # (π,.1,−.2), 3 θ each
+        "test_dh_link_transform_hidden": F(0, 5),
+        "test_rrr_frames": F(0, 16),          # α_1 = −π/2 in every ⁰D_2
+        # rrr_tool_point keeps full marks: P = A_z(q1) A_x(−π/2) v with v in the x-y plane,
+        # and the wrong A_x(−π/2) maps (x, y, 0) exactly as the right one does
+        "test_rrr_hidden": F(4 + 2, 10),      # tool 4 and both consistency cases (the first
+                                              # column of ⁰A_3 is right); frames 4 fail
+    }),
+    # is_rotation_matrix forgets det R = +1: accepts the reflections
+    "is_rotation_no_det": ("test_is_rotation_matrix", ["det R = −1"], {
+        "test_is_rotation_matrix": F(5, 7),   # TPR 6/6, TNR 5/7 (accepts diag(1,1,−1), −R3)
+        "test_elementary_hidden": F(24 + 3 * F(1, 2), 27),  # TPR 1/1, TNR 1/2 (the swap)
+    }),
+    # A_z(φ) A_x(ϑ) A_z(ψ): right where ψ = φ or ϑ = 0
+    "reversed_euler": ("test_matrix_from_euler_zxz", ["reverse order", "A_z(φ) A_x(ϑ) A_z(ψ)"], {
+        "test_matrix_from_euler_zxz": F(5, 16),  # (0,0,0), (π/2,0,0), (0,π/2,0), (0,0,π/2),
+                                              # (0.3,0,−0.2); at ϑ = π needs φ − ψ ∈ {0, π}
+        "test_euler_hidden_angles": F(6, 10),   # Z-X-Z 4 random fail
+    }),
+    # A_z A_y A_z: right where sin ϑ = 0 and Rx(ϑ) = Ry(ϑ), i.e. ϑ = 0
+    "zyz_sequence": ("test_matrix_from_euler_zxz", ["Z-Y-Z", "sequence"], {
+        "test_matrix_from_euler_zxz": F(4, 16),  # (0,0,0), (π/2,0,0), (0,0,π/2), (0.3,0,−0.2)
+        "test_euler_hidden_angles": F(6, 10),
+    }),
+    # ᴷA_I = Rᵀ: right where R is symmetric (I or a half turn)
+    "transposed_euler": ("test_matrix_from_euler_zxz", ["transpose", "erratum 3"], {
+        "test_matrix_from_euler_zxz": F(2, 16),  # (0,0,0) and (0.3,π,−0.2) = A_z(0.5) A_x(π),
+                                              # a half turn
+        "test_euler_hidden_angles": F(6, 10),
+    }),
+    # A_z A_y A_x: right where two of the three angles are 0
+    "cardan_reversed": ("test_matrix_from_cardan_xyz", ["reverse order"], {
+        "test_matrix_from_cardan_xyz": F(4, 13),  # (0,0,0) and the three quarter turns alone;
+                                              # at β = ±π/2 the two products differ
+        "test_euler_hidden_angles": F(6, 10),   # Cardan 4 random fail
+    }),
+    # ϑ in [−π, 0] where sin ϑ ≠ 0 (the singular branch returns |ϑ|)
+    "theta_negative": ("test_euler_zxz_from_matrix", ["outside [0, π]"], {
+        "test_euler_zxz_from_matrix": F(0, 12),  # every case has sin ϑ ≠ 0
+        "test_euler_hidden_angles": F(8, 10),   # ϑ = 0.01 and π − 0.01 are regular: fail
+    }),
+    # no singular branch: ψ = atan2(R13, −R23), φ = atan2(R31, R32) even at sin ϑ = 0
+    "no_singular_branch": ("test_euler_zxz_from_matrix_singular", ["singular", "φ = 0"], {
+        # at ϑ = 0 MuJoCo's entries R13, R23, R31, R32 are exact zeros, so ψ, φ ∈ {0, ±π}:
+        # wrong for ψ + φ = 1.1, −1.5 and (all zeros: ψ = atan2(0, −0) = π) for 0; at ϑ = π
+        # they carry sin π ≈ 1.2e-16 times the true cosines and sines, so the atan2 recovers
+        # ψ and φ: the 3 cases at ϑ = π pass, with different matrices
+        "test_euler_zxz_from_matrix_singular": F(3, 6),
+    }),
+    # (φ̇, ϑ̇, ψ̇): right only where ψ̇ = φ̇ (no case)
+    "rates_reversed": ("test_euler_zxz_rates", ["reverse order", "erratum 4"], {
+        "test_euler_zxz_rates": F(0, 13),     # at (0.4, π/2, −0.6), ω = e_k: ψ̇ ≠ φ̇ each time
+        "test_euler_rates_hidden": F(4, 7),   # raising right (J = 1 on 4), values 3 fail
+    }),
+    # ω taken in the inertial frame
+    "rates_world_omega": ("test_euler_zxz_rates", ["body frame K"], {
+        "test_euler_zxz_rates": F(0, 13),     # no ω on the rotation axis of A_IK
+        "test_euler_rates_hidden": F(4, 7),
+    }),
+    # sin ϑ == 0 exactly: raises at ϑ = 0, not at ϑ = π (sin π = 1.2e-16)
+    "rates_exact_zero": ("test_euler_zxz_rates_singular", ["raise ValueError", "sin π"], {
+        "test_euler_zxz_rates_singular": F(8 * F(1, 2), 8),  # TPR 2/4, TNR 4/4: J = 1/2
+        "test_euler_rates_hidden": F(3, 7),   # −π and 2π: TPR 0, J = 0 on 4; values 3 right
+    }),
+    # homogeneous returns Dᵀ (invert_homogeneous, rewritten, is right)
+    "homogeneous_transposed": ("test_homogeneous", ["transpose", "bottom row"], {
+        "test_homogeneous": F(0, 8),          # only (B0, B0) = I is symmetric: a lone pass
+        "test_homogeneous_hidden": F(8, 12),  # invert 8 right, the 4 PUMA poses fail
+        "test_dh_link_transform": F(0, 30),   # (ZX)ᵀ = XZ only for (0,0,0,0) = I: lone
+        "test_dh_link_transform_hidden": F(0, 5),
+        "test_rrr_frames": F(0, 16),          # ⁰D_2 = A_x(−π/2)ᵀ at every q
+        "test_rrr_tool_point": F(0, 14),
+        "test_rrr_hidden": F(0, 10),
+    }),
+    # invert_homogeneous: −r instead of −Aᵀ r: right where Aᵀ r = r
+    "invert_unrotated": ("test_invert_homogeneous", ["−Aᵀ r"], {
+        "test_invert_homogeneous": F(10, 20),  # r = 0: (B0,B2), (B0,B0), I; A = I: (B3,P),
+                                              # the translation; value and product each
+        "test_homogeneous_hidden": F(4, 12),  # homogeneous 4; the 4 PUMA inverses fail twice
+    }),
+    # Z·X (standard DH) instead of X·Z: right where the screws commute (one is I)
+    "standard_dh": ("test_dh_link_transform", ["standard DH", "Rot_x(α_{i-1})"], {
+        "test_dh_link_transform": F(6, 30),   # (0,0,0) × 3 θ; θ = 0 with d = 0: (−π/2,0,0),
+                                              # (π/2,.3,0), (0,.4,0)
+        "test_dh_link_transform_hidden": F(0, 5),
+        "test_rrr_frames": F(2, 16),          # q2 = q3 = 0: (0,0,0), (π/2,0,0)
+        "test_rrr_tool_point": F(2, 14),      # the same two
+        "test_rrr_hidden": F(0, 10),
+    }),
+    # a and d swapped: right where a = d
+    "swapped_a_d": ("test_dh_link_transform", ["swapped a and d"], {
+        "test_dh_link_transform": F(6, 30),   # (0,0,0) and (−π/2,0,0), 3 θ each
+        "test_dh_link_transform_hidden": F(0, 5),
+        "test_rrr_frames": F(0, 16),          # row 3 has a = l, d = 0: ⁰D_3 always wrong
+        "test_rrr_tool_point": F(0, 14),
+        "test_rrr_hidden": F(0, 10),
+    }),
+    # A_x(−α): right where sin α = 0
+    "alpha_sign": ("test_dh_link_transform", ["sign of α"], {
+        "test_dh_link_transform": F(9, 30),   # α ∈ {0, π}: (0,0,0), (0,.4,0), (π,.1,−.2)
+        "test_dh_link_transform_hidden": F(0, 5),
+        "test_rrr_frames": F(0, 16),          # α_1 = −π/2 flipped: ⁰D_2 always wrong
+        "test_rrr_tool_point": F(2, 14),      # P = A_z(q1)(X, 0, ±Y): right where
+                                              # Y = l s2 + l3 s23 = 0: (0,0,0), (π/2,0,0)
+        "test_rrr_hidden": F(0, 10),
+    }),
+    # the table's α_1 = +π/2
+    "table_alpha_sign": ("test_rrr_dh_table", ["sign of α_1"], {
+        "test_rrr_dh_table": F(0, 9),         # every table and every chain's ⁰D_2 wrong
+        "test_rrr_frames": F(0, 16),
+        "test_rrr_tool_point": F(2, 14),      # as alpha_sign: Y = 0 at (0,0,0), (π/2,0,0)
+        "test_rrr_hidden": F(0, 10),
+    }),
+    # frames = the link transforms, not their products
+    "links_not_chained": ("test_rrr_frames", ["link transforms"], {
+        "test_rrr_frames": F(0, 16),          # ⁰D_3 = ²D_3 needs ⁰D_1 ¹D_2 = I: never
+        "test_rrr_tool_point": F(0, 14),      # ²D_3 (l3,0,0,1) is right at q = 0 only: lone
+        "test_rrr_hidden": F(0, 10),
+    }),
+    # P = ⁰r_03, the tool offset missing
+    "missing_tool": ("test_rrr_tool_point", ["tool offset is missing", "erratum 9"], {
+        "test_rrr_tool_point": F(0, 14),      # l3 > 0: never right
+        "test_rrr_hidden": F(4, 10),          # frames 4 right; tool 4 and consistency 2 fail
+    }),
 }
 
 
@@ -158,6 +279,8 @@ def graded(tmp_path_factory):
 
 
 def test_every_check_has_points_an_exercise_and_a_title():
+    """Oracle: the plugin's requirements (points, an exercise, a one-line title) and the
+    exercises' totals, 10/17/6/6/11 = 50."""
     points, hidden = {}, {}
     for name, check in PARSED.items():
         assert check["points"] is not None and len(check["points"]) == 1, name
@@ -175,6 +298,7 @@ def test_every_check_has_points_an_exercise_and_a_title():
 
 
 def test_the_reference_scores_full_marks_on_every_check(graded):
+    """Oracle: the reference solution is correct, so every case of every check passes and counts."""
     results = graded["solution"]
     assert set(results) == set(CHECKS.values())
     for name, check in results.items():
@@ -184,37 +308,46 @@ def test_the_reference_scores_full_marks_on_every_check(graded):
 
 @pytest.mark.parametrize("name", [p.stem for p in (*UNUSUAL, *VARIANTS)])
 def test_correct_but_unusual_submissions_score_full_marks(graded, name):
+    """Oracle: these submissions are correct (lists and math, float32 results, an own
+    ValueError)."""
     for check_name, check in graded[name].items():
         assert check.score == check.points, f"{name}, {check_name}: {check.output}"
 
 
 def test_every_wrong_submission_is_in_the_table():
+    """Oracle: the files of wrong/; each needs its derived expectation in WRONG."""
     assert {p.stem for p in WRONG_DIR.glob("*.py")} == set(WRONG)
 
 
 @pytest.mark.parametrize("name", sorted(WRONG))
-def test_a_wrong_submission_loses_points_where_it_is_wrong_and_is_told_why(graded, name):
-    aimed, words, affected = WRONG[name]
+def test_a_wrong_submission_scores_exactly_what_its_cases_earn_and_is_told_why(graded, name):
+    """Oracle: the share of each check derived by hand from its cases (the table WRONG and its
+    comments); the feedback of the check aimed at the mistake must name it."""
+    aimed, words, shares = WRONG[name]
     results = graded[name]
-    lost = {check for check, result in results.items() if result.score < result.points}
-    assert lost == affected
-    assert sum(r.score for r in results.values()) < sum(r.points for r in results.values())
+    assert aimed in shares and set(shares) <= set(results)
+    expected = {check: round(float(r.points * shares.get(check, 1)), 6)
+                for check, r in results.items()}
+    assert {check: r.score for check, r in results.items()} == expected
+    # a check passes exactly when it keeps full marks
+    assert {c for c, r in results.items() if not r.passed} == \
+        {c for c in results if shares.get(c, 1) != 1}
     feedback = results[aimed].output
     assert "Likely mistake:" in feedback or words[0] in feedback
     for word in words:
         assert word in feedback, f"{name}: {word!r} not in the feedback of {aimed}:\n{feedback}"
-    # the checks it does not touch keep full marks (``affected`` is exactly the set that lost)
-    assert all(results[c].passed for c in set(results) - affected)
 
 
 @pytest.mark.parametrize(("name", "frame"), [("table_alpha_sign", "B2"), ("standard_dh", "B2"),
                                              ("swapped_a_d", "B3"), ("links_not_chained", "B3")])
 def test_rrr_frames_names_the_first_frame_that_differs(graded, name, frame):
+    """Oracle: the mistake's definition tells which frame B_k it breaks first."""
     feedback = graded[name]["test_rrr_frames"].output
     assert f"First frame that differs: {frame}\n" in feedback
 
 
 def test_failed_value_cases_state_the_tolerance(graded):
+    """Oracle: answers.TOL, the tolerance the feedback must state."""
     feedback = graded["standard_dh"]["test_dh_link_transform"].output
     assert f"tolerance {answers.TOL:g}" in feedback
     assert "Max error" in feedback
@@ -255,6 +388,7 @@ def test_the_answer_key_is_deterministic_and_agrees_with_the_lab():
 
 
 def test_a_float32_result_is_within_the_tolerance_and_a_real_mistake_far_outside():
+    """Oracle: float32 rounding (about 6e-8) against the tolerance 1e-6."""
     R = matrix_from_euler_zxz(0.3, 1.2, -2.0)
     assert answers.close(R.astype(np.float32), R)
     assert not answers.close(R.T, R)
@@ -281,6 +415,7 @@ def _says(func, args, got, expected, *words):
 @pytest.mark.parametrize(("func", "elementary"), [("rot_x", rot_x), ("rot_y", rot_y),
                                                   ("rot_z", rot_z)])
 def test_elementary_mistakes(func, elementary):
+    """Oracle: each mistake model, built here from its definition."""
     right = elementary(A)
     _says(func, (A,), right.T, right, "transpose", "active vs passive")
     _says(func, (A,), elementary(np.radians(A)), right, "degrees", "np.radians")
@@ -292,6 +427,7 @@ def test_elementary_mistakes(func, elementary):
 
 
 def test_the_transpose_of_rot_z_is_named_as_in_the_lecture():
+    """Oracle: the lecture's wording of the active A_z(γ)."""
     assert diagnose("rot_z", (A,), rot_z(A).T, rot_z(A)) == (
         "Your matrix is the transpose of the expected one: active vs passive — the lecture's "
         "A_z(γ) has −sin γ in row 1, column 2.")
@@ -300,11 +436,13 @@ def test_the_transpose_of_rot_z_is_named_as_in_the_lecture():
 @settings(max_examples=40, deadline=None)
 @given(st.floats(0.05, math.pi - 0.05), st.sampled_from([1.0, -1.0]))
 def test_a_transposed_rotation_is_named_at_any_angle(angle, sign):
+    """Oracle: the transpose, at any angle where it differs from the matrix."""
     right = rot_y(sign * angle)
     assert "transpose" in diagnose("rot_y", (sign * angle,), right.T, right)
 
 
 def test_euler_matrix_mistakes():
+    """Oracle: each mistake model, built here from its definition."""
     right = matrix_from_euler_zxz(A, B, C)
     args = (A, B, C)
     _says("matrix_from_euler_zxz", args, right.T, right, "transpose", "erratum 3")
@@ -325,6 +463,7 @@ def test_euler_matrix_mistakes():
 
 
 def test_cardan_matrix_mistakes():
+    """Oracle: each mistake model, built here from its definition."""
     right = matrix_from_cardan_xyz(A, B, C)
     args = (A, B, C)
     _says("matrix_from_cardan_xyz", args, right.T, right, "transpose", "erratum 5")
@@ -335,6 +474,7 @@ def test_cardan_matrix_mistakes():
 
 
 def test_euler_from_matrix_mistakes():
+    """Oracle: each mistake model, built here from its definition."""
     R = matrix_from_euler_zxz(A, B, C)
     f = "euler_zxz_from_matrix"
     # the angles of Rᵀ, of the reverse product, in degrees, of another sequence
@@ -355,6 +495,7 @@ def test_euler_from_matrix_mistakes():
 
 
 def test_euler_rates_mistakes():
+    """Oracle: each mistake model, built here from its definition."""
     angles, omega = np.array([A, B, C]), np.array([0.3, -0.5, 0.2])
     right = euler_zxz_rates(angles, omega)
     f = "euler_zxz_rates"
@@ -366,6 +507,7 @@ def test_euler_rates_mistakes():
 
 
 def test_homogeneous_mistakes():
+    """Oracle: each mistake model, built here from its definition."""
     A_, r = matrix_from_euler_zxz(A, B, C), np.array([0.1, -0.2, 0.3])
     right = homogeneous(A_, r)
     _says("homogeneous", (A_, r), right.T, right, "transpose", "last column")
@@ -382,6 +524,7 @@ def test_homogeneous_mistakes():
 
 
 def test_dh_link_mistakes():
+    """Oracle: each mistake model, built here from lab.dh's two conventions."""
     alpha, a, d, theta = -0.9, 0.3, 0.2, 0.6
     args = (alpha, a, d, theta)
     right = modified_dh_transform(*args)
@@ -399,6 +542,7 @@ def test_dh_link_mistakes():
 
 
 def test_rrr_table_mistakes():
+    """Oracle: each mistake model, built here from the lecture's table."""
     l = 0.4
     right = np.array([[0, 0, 0, 0], [-H, 0, 0, 0], [0, l, 0, 0]])
     f = "rrr_dh_table"
@@ -415,6 +559,7 @@ def _frames(rows, q, convention="modified"):
 
 
 def test_rrr_frame_mistakes():
+    """Oracle: each mistake model, built here with lab.dh's Chain."""
     q, l = np.array([A, B, C]), 0.4
     rows = list(rrr(l=l).rows)
     right = _frames(rows, q)
@@ -436,6 +581,7 @@ def test_rrr_frame_mistakes():
 
 
 def test_rrr_tool_mistakes():
+    """Oracle: each mistake model, built here with lab.robots.rrr."""
     q, l, l3 = np.array([A, B, C]), 0.4, 0.3
     chain = rrr(l=l, l3=l3)
     right = chain.fk(q)[:3, 3]
@@ -453,6 +599,7 @@ def test_rrr_tool_mistakes():
 
 
 def test_is_rotation_matrix_mistakes():
+    """Oracle: the matrices' defects, known by construction."""
     R = matrix_from_euler_zxz(A, B, C)
     f = "is_rotation_matrix"
     _says(f, (np.diag([1.0, 1.0, -1.0]),), True, False, "det R = −1")
@@ -462,6 +609,7 @@ def test_is_rotation_matrix_mistakes():
 
 
 def test_generic_findings_and_robustness():
+    """Oracle: the defects built here; diagnose never raises."""
     R = rot_x(A)
     _says("rot_x", (A,), np.eye(4), R, "shape (4, 4)")
     _says("rot_x", (A,), np.full((3, 3), np.nan), R, "NaN")

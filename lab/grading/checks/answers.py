@@ -11,6 +11,12 @@ the trusted process:
 - the RRR: ``models/rrr.xml`` (l = 0.4, l3 = 0.3) and models generated from
   :func:`lab.robots.rrr` for other lengths, sites ``B0`` … ``B3`` and ``P``.
 
+Scoring: every case is recorded for one student function, with the answer key's value as its
+``key`` (:func:`check_value`): a right answer earns credit only when the same function also
+gets a case with another answer right, so a function that returns a constant earns nothing; a
+property (orthonormality, D · D⁻¹ = I) counts only together with the right value; predicates
+are scored with Youden's J (``cases.classify``). The rules are in :mod:`lab.grading.plugin`.
+
 Each model is compiled once per process (``functools.cache``), and every random input is drawn
 from a generator seeded per check (:func:`rng`), so grading is deterministic.
 
@@ -212,9 +218,12 @@ def check_value(cases, func: str, args: tuple, got, expected, *, frame=None,
                 note: str | None = None, tol: float = TOL, shown=None) -> bool:
     """Record one case: the student's ``func(*args)`` = ``got`` against ``expected``.
 
-    On failure the case carries the largest error, the tolerance, the likely mistake
-    (:func:`lab.grading.diagnose.diagnose`) and ``note``. ``shown`` = (expected, got) replaces
-    the values the feedback prints (a part of them, say). Returns whether it passed.
+    A value case of ``func`` (``cases.check(…, func=func, key=expected, tol=tol)``): it earns
+    credit only when ``func`` also gets a case with another expected value right, so a constant
+    earns nothing (see :mod:`lab.grading.plugin`). On failure the case carries the largest
+    error, the tolerance, the likely mistake (:func:`lab.grading.diagnose.diagnose`) and
+    ``note``. ``shown`` = (expected, got) replaces the values the feedback prints (a part of
+    them, say). Returns whether it passed.
     """
     err = error(got, expected)
     ok = err <= tol
@@ -229,5 +238,6 @@ def check_value(cases, func: str, args: tuple, got, expected, *, frame=None,
     show_expected, show_got = (expected, got) if shown is None else shown
     cases.check(ok, input=call_text(func, *args),
                 expected=np.asarray(show_expected, dtype=float), got=show_got, frame=frame,
-                mistake=None if ok else diagnose(func, args, got, expected), note=detail)
+                mistake=None if ok else diagnose(func, args, got, expected), note=detail,
+                func=func, key=expected, tol=tol)
     return ok

@@ -18,6 +18,7 @@ from lab.grading.checks.answers import (
     TOL_TEXT,
     call_text,
     check_value,
+    close,
     gimbal_orientation,
     rng,
     site_poses,
@@ -82,32 +83,52 @@ def test_rot_z(student, cases):
 def test_elementary_key_property(student, cases):
     """Key property: A_x, A_y, A_z are orthonormal, det +1, and A(x)⁻¹ = Aᵀ = A(−x).
 
-    Mathematics, no model: AᵀA = I and det A = 1 to the tolerance, and the student's A(−x)
-    equals the transpose of their A(x).
+    Mathematics: AᵀA = I and det A = 1 to the tolerance, and the student's A(−x) equals the
+    transpose of their A(x), at 3 random angles per function. A property counts only together
+    with the right matrices (MuJoCo's A(x) and A(−x)): a constant I has the property too.
     """
     angles = _angles("key_property", 3, math.pi)
     for func in AXES:
         for angle in angles:
-            A = np.asarray(student.call(func, float(angle)), dtype=float)
-            if A.shape != (3, 3):
-                cases.check(False, input=call_text(func, angle), got=A,
-                            note=f"Expected a 3×3 matrix; got shape {A.shape}.")
+            angle = float(angle)
+            want, want_neg = _expected([angle, -angle])[:, AXES[func]]
+            A = np.asarray(student.call(func, angle), dtype=float)
+            inverse = np.asarray(student.call(func, -angle), dtype=float)
+            pair = f"{call_text(func, -angle)} vs {call_text(func, angle)}ᵀ"
+            if A.shape != (3, 3) or inverse.shape != (3, 3):
+                for text, key in ((call_text(func, angle), want), (pair, want_neg)):
+                    cases.check(False, input=text, got=A, func=func, key=key, tol=TOL,
+                                note=f"Expected 3×3 matrices; got shapes {A.shape} and "
+                                     f"{inverse.shape}.")
                 continue
+            value = close(A, want)
             gram = float(np.max(np.abs(A.T @ A - np.eye(3))))
             det = float(np.linalg.det(A))
-            ok = gram <= TOL and abs(det - 1.0) <= TOL
-            cases.check(ok, input=call_text(func, angle), got=A,
-                        note=None if ok else f"AᵀA − I up to {gram:.3g}, det A = {det:.6g}: a "
-                                             f"rotation needs AᵀA = I and det A = +1 "
-                                             f"({TOL_TEXT}).",
-                        mistake=None if ok else diagnose(func, (float(angle),), A,
-                                                         _expected([angle])[0, AXES[func]]))
-            inverse = np.asarray(student.call(func, -float(angle)), dtype=float)
-            ok = inverse.shape == (3, 3) and float(np.max(np.abs(inverse - A.T))) <= TOL
-            cases.check(ok, input=f"{call_text(func, -angle)} vs {call_text(func, angle)}ᵀ",
-                        expected=A.T, got=inverse,
-                        note=None if ok else "A(−x) must equal A(x)ᵀ, the inverse rotation "
-                                             f"({TOL_TEXT}).")
+            holds = gram <= TOL and abs(det - 1.0) <= TOL
+            ok = holds and value
+            note = None
+            if not holds:
+                note = (f"AᵀA − I up to {gram:.3g}, det A = {det:.6g}: a rotation needs AᵀA = I "
+                        f"and det A = +1 ({TOL_TEXT}).")
+            elif not value:
+                note = (f"AᵀA = I and det A = +1 hold, but A is not MuJoCo's {func}: a "
+                        f"property counts only together with the right matrix.")
+            cases.check(ok, input=call_text(func, angle), expected=want, got=A, note=note,
+                        func=func, key=want, tol=TOL,
+                        mistake=None if ok else diagnose(func, (angle,), A, want))
+            holds = float(np.max(np.abs(inverse - A.T))) <= TOL
+            value = value and close(inverse, want_neg)
+            ok = holds and value
+            note = None
+            if not holds:
+                note = f"A(−x) must equal A(x)ᵀ, the inverse rotation ({TOL_TEXT})."
+            elif not value:
+                note = ("A(−x) = A(x)ᵀ holds, but the matrices are not MuJoCo's: a property "
+                        "counts only together with the right matrices.")
+            cases.check(ok, input=pair, expected=A.T, got=inverse, note=note, func=func,
+                        key=want_neg, tol=TOL,
+                        mistake=None if ok or holds else diagnose(func, (-angle,), inverse,
+                                                                  want_neg))
 
 
 def _rotations(name: str, count: int) -> list[np.ndarray]:
@@ -138,27 +159,36 @@ def _matrix_cases(name: str) -> list[tuple[str, np.ndarray, bool]]:
 
 
 def _check_is_rotation(student, cases, matrices) -> None:
+    """Predicate cases (``cases.classify``): the credit is Youden's J over the rotations and
+    the other matrices, so answering always True or always False earns nothing."""
     for label, R, want in matrices:
         got = np.asarray(student.call("is_rotation_matrix", R))
+        text = f"is_rotation_matrix({label})"
         if got.shape != ():
-            cases.check(False, input=f"is_rotation_matrix({label})", expected=want, got=got,
-                        note="Return one True or False (e.g. np.allclose, not np.isclose).")
+            cases.classify(False, want=want, func="is_rotation_matrix", classes=_CLASSES,
+                           input=text, expected=want, got=got,
+                           note="Return one True or False (e.g. np.allclose, not np.isclose).")
             continue
         said = bool(got)
-        cases.check(said == want, input=f"is_rotation_matrix({label})", expected=want, got=said,
-                    mistake=None if said == want else diagnose("is_rotation_matrix", (R,), said,
-                                                               want),
-                    note=None if said == want else (
-                        "A rotation matrix is orthonormal (RᵀR = I, to a tolerance of about "
-                        "1e-9) with det R = +1."))
+        ok = said == want
+        cases.classify(ok, want=want, func="is_rotation_matrix", classes=_CLASSES, input=text,
+                       expected=want, got=said,
+                       mistake=None if ok else diagnose("is_rotation_matrix", (R,), said, want),
+                       note=None if ok else (
+                           "A rotation matrix is orthonormal (RᵀR = I, to a tolerance of about "
+                           "1e-9) with det R = +1."))
+
+
+_CLASSES = ("rotations", "other matrices")
 
 
 @pytest.mark.points(2)
 def test_is_rotation_matrix(student, cases):
     """is_rotation_matrix tells rotations from other matrices.
 
-    Rotations: MuJoCo orientations, I, a half turn, one off by 1e-12. Not rotations: scaled,
-    reflected (det −1), sheared, perturbed (1e-2, 1e-4) and zero matrices.
+    6 rotations: MuJoCo orientations, I, a half turn, one off by 1e-12. 7 other matrices:
+    scaled, reflected (det −1), sheared, perturbed (1e-2, 1e-4) and zero matrices. Scored as a
+    predicate: points × max(0, TPR + TNR − 1), so one answer for all earns nothing.
     """
     _check_is_rotation(student, cases, _matrix_cases("is_rotation_matrix"))
 

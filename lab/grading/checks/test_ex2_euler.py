@@ -92,7 +92,8 @@ def _check_from_matrix(student, cases, configurations, label: str) -> None:
         got = np.asarray(student.call("euler_zxz_from_matrix", R), dtype=float)
         text = f"euler_zxz_from_matrix(R = K of the gimbal at {label} {_triple(angles)})"
         if got.shape != (3,) or not np.all(np.isfinite(got)):
-            cases.check(False, input=text, got=got,
+            cases.check(False, input=text, got=got, func="euler_zxz_from_matrix", key=R,
+                        tol=TOL,
                         note=f"Expected three finite angles (ψ, ϑ, φ); got shape {got.shape}.",
                         mistake=diagnose("euler_zxz_from_matrix", (R,), got, R))
             continue
@@ -106,7 +107,9 @@ def _check_from_matrix(student, cases, configurations, label: str) -> None:
                     f"{err:.3g} ({TOL_TEXT}).")
         elif not in_range:
             note = f"ϑ = {got[1]:.6g} must lie in [0, π]."
+        # the answer is R itself (the angles are not unique at gimbal lock)
         cases.check(ok, input=text, expected=R, got=again, note=note,
+                    func="euler_zxz_from_matrix", key=R, tol=TOL,
                     mistake=None if ok else diagnose("euler_zxz_from_matrix", (R,), got, R))
 
 
@@ -147,13 +150,14 @@ def _check_rates(student, cases, configurations, omegas) -> None:
         got = np.asarray(student.call("euler_zxz_rates", angles, omega), dtype=float)
         text = call_text("euler_zxz_rates", angles, omega)
         if got.shape != (3,):
-            cases.check(False, input=text, expected=rates, got=got,
+            cases.check(False, input=text, expected=rates, got=got, func="euler_zxz_rates",
+                        tol=TOL,
                         note=f"Expected the three rates (ψ̇, ϑ̇, φ̇); got shape {got.shape}.")
             continue
         # J · rates must give ω back; the residual scales with the size of the rates.
         residual = error(J @ got, omega) / max(1.0, float(np.max(np.abs(rates))))
         ok = residual <= TOL
-        cases.check(ok, input=text, expected=rates, got=got,
+        cases.check(ok, input=text, expected=rates, got=got, func="euler_zxz_rates", tol=TOL,
                     note=None if ok else (
                         f"MuJoCo's body Jacobian maps your rates to ω_K = {_triple(J @ got)}, "
                         f"not {_triple(omega)} (error {residual:.3g}, {TOL_TEXT})."),
@@ -176,26 +180,45 @@ def test_euler_zxz_rates(student, cases):
     _check_rates(student, cases, q, omegas)
 
 
-def _check_raises(student, cases, configurations) -> None:
+_RAISES = ("singular angle sets (raise)", "regular ones (return the rates)")
+
+
+def _check_raises(student, cases, singular, regular) -> None:
+    """Raising as a predicate (``cases.classify``): want=True at the ``singular`` angles (it
+    must raise ValueError), want=False at the ``regular`` ones (it must return, whatever the
+    value: test_euler_zxz_rates checks that). Youden's J: raising always earns nothing."""
     omega = np.array([0.1, 0.2, 0.3])
-    for angles in configurations:
+    for angles, want in [(a, True) for a in singular] + [(a, False) for a in regular]:
         angles = np.asarray(angles, dtype=float)
         text = call_text("euler_zxz_rates", angles, omega)
+        expected = "raises ValueError" if want else "returns the rates"
         try:
             got = student.call("euler_zxz_rates", angles, omega)
         except StudentError as exc:
             if exc.kind != "exception":
                 raise
             name = str(exc.exc_type)
-            ok = exc.raised(*SINGULARITY_ERRORS) or "Singular" in name
-            cases.check(ok, input=text, expected="raises ValueError", got=f"raised {name}",
-                        note=None if ok else (
-                            f"Raise ValueError at the singularity, not {name}."))
+            right = exc.raised(*SINGULARITY_ERRORS) or "Singular" in name
+            note = None
+            if not want:
+                note = (f"At sin ϑ = {math.sin(angles[1]):.3g} the rates exist: raise only at "
+                        f"sin ϑ = 0 (|sin ϑ| below a small tolerance).")
+            elif not right:
+                note = f"Raise ValueError at the singularity, not {name}."
+            cases.classify(want and right, want=want, func="euler_zxz_rates", classes=_RAISES,
+                           input=text, expected=expected, got=f"raised {name}", note=note)
             continue
-        cases.check(False, input=text, expected="raises ValueError", got=got,
-                    note="At sin ϑ = 0 (ϑ = 0 or π) the rates are unbounded (1/sin ϑ): raise "
-                         "ValueError, comparing |sin ϑ| with a small tolerance (sin π is "
-                         "1.2e-16, not 0).")
+        cases.classify(not want, want=want, func="euler_zxz_rates", classes=_RAISES,
+                       input=text, expected=expected, got=got,
+                       note=None if not want else (
+                           "At sin ϑ = 0 (ϑ = 0 or π) the rates are unbounded (1/sin ϑ): raise "
+                           "ValueError, comparing |sin ϑ| with a small tolerance (sin π is "
+                           "1.2e-16, not 0)."))
+
+
+#: Beside each singular angle set, a regular one (ϑ moved 0.3 away) where it must return.
+SINGULAR = [(0.3, 0.0, 0.2), (2.0, 0.0, -2.0), (0.3, PI, 0.2), (-1.0, PI, 0.5)]
+REGULAR = [(0.3, 0.3, 0.2), (2.0, -0.3, -2.0), (0.3, PI - 0.3, 0.2), (-1.0, PI + 0.3, 0.5)]
 
 
 @pytest.mark.points(2)
@@ -203,10 +226,10 @@ def test_euler_zxz_rates_singular(student, cases):
     """euler_zxz_rates raises ValueError at sin ϑ = 0 (ϑ = 0 and ϑ = π).
 
     Erratum 4: the singularity is at ϑ = π too. ZeroDivisionError and FloatingPointError are
-    accepted as well.
+    accepted as well. 4 singular angle sets, each beside a regular one (ϑ ± 0.3) where it must
+    return instead; scored as a predicate, so raising everywhere earns nothing.
     """
-    _check_raises(student, cases, [(0.3, 0.0, 0.2), (2.0, 0.0, -2.0), (0.3, PI, 0.2),
-                                   (-1.0, PI, 0.5)])
+    _check_raises(student, cases, SINGULAR, REGULAR)
 
 
 @pytest.mark.hidden
@@ -231,9 +254,10 @@ def test_euler_hidden_angles(student, cases):
 def test_euler_rates_hidden(student, cases):
     """euler_zxz_rates, more inputs.
 
-    It raises at ϑ = −π and 2π, and is right near the singularity (ϑ = 0.05) and with ϑ outside
-    [0, π].
+    It raises at ϑ = −π and 2π (and returns at ϑ = −π + 0.3 and 2π − 0.3), and is right near
+    the singularity (ϑ = 0.05) and with ϑ outside [0, π].
     """
-    _check_raises(student, cases, [(0.3, -PI, 0.2), (0.3, 2 * PI, 0.2)])
+    _check_raises(student, cases, [(0.3, -PI, 0.2), (0.3, 2 * PI, 0.2)],
+                  [(0.3, -PI + 0.3, 0.2), (0.3, 2 * PI - 0.3, 0.2)])
     _check_rates(student, cases, [(0.2, 0.05, -0.4), (1.0, -2.0, 0.5), (-0.5, 4.0, 2.0)],
                  [(0.01, -0.02, 0.3), (0.5, 0.5, -0.5), (-0.3, 0.8, 0.1)])

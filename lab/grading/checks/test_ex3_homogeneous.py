@@ -37,15 +37,25 @@ def _check_homogeneous(student, cases, poses) -> None:
 
 
 def _check_invert(student, cases, poses) -> None:
+    """Per pose: the value ⁱD_j, and the property D · D⁻¹ = I, which counts only together with
+    the right value (the identity, returned for any D, has it for D = I)."""
     for j, i, _, D_ji, D_ij in poses:
         got = student.call("invert_homogeneous", D_ji)
-        check_value(cases, "invert_homogeneous", (D_ji,), got, D_ij,
-                    note=f"The inverse of ^{j} D_{i} is ^{i} D_{j}, the pose of {j} seen from {i}")
+        value = check_value(cases, "invert_homogeneous", (D_ji,), got, D_ij,
+                            note=f"The inverse of ^{j} D_{i} is ^{i} D_{j}, the pose of {j} "
+                                 f"seen from {i}")
         got = np.asarray(got, dtype=float)
         product = D_ji @ got if got.shape == (4, 4) else got
-        ok = got.shape == (4, 4) and float(np.max(np.abs(product - np.eye(4)))) <= TOL
-        cases.check(ok, input=f"D · invert_homogeneous(D) for D = ^{j} D_{i}", expected=np.eye(4),
-                    got=product, note=None if ok else f"D · D⁻¹ must be I ({TOL_TEXT}).")
+        holds = got.shape == (4, 4) and float(np.max(np.abs(product - np.eye(4)))) <= TOL
+        note = None
+        if not holds:
+            note = f"D · D⁻¹ must be I ({TOL_TEXT})."
+        elif not value:
+            note = ("D · D⁻¹ = I holds, but D⁻¹ is not MuJoCo's pose: the property counts only "
+                    "together with the right value.")
+        cases.check(holds and value, input=f"D · invert_homogeneous(D) for D = ^{j} D_{i}",
+                    expected=np.eye(4), got=product, note=note, func="invert_homogeneous",
+                    key=D_ij, tol=TOL)
 
 
 @cache
@@ -67,7 +77,7 @@ def test_invert_homogeneous(student, cases):
     """invert_homogeneous(ʲD_i) gives ⁱD_j, and D · D⁻¹ = I.
 
     8 pairs of sites of the RRR (the inverse is the other MuJoCo relative pose), the identity
-    and a pure translation.
+    and a pure translation; D · D⁻¹ = I counts only with the right inverse.
     """
     extra = np.eye(4)
     extra[:3, 3] = (0.3, -0.2, 0.5)

@@ -47,23 +47,30 @@ def test_rrr_dh_table(student, cases):
     """rrr_dh_table(l) is the lecture's table and gives the model's frames.
 
     Rows (α_{i-1}, a_{i-1}, d_i, θ_i offset) for l = 0.4, 0.7 and 1.25; as a modified DH chain
-    the table must give the MuJoCo model's frames B0 … B3.
+    the table must give the MuJoCo model's frames B0 … B3 (at 2 random q per l): 9 cases.
     """
     q = _random_q("rrr_dh_table", 2)
     for l in (RRR_L, 0.7, 1.25):
         got = np.asarray(student.call("rrr_dh_table", l), dtype=float)
         table = _lecture_table(l)
         check_value(cases, "rrr_dh_table", (l,), got, table)
-        if got.shape != (3, 4) or not np.all(np.isfinite(got)):
-            continue
-        chain = Chain([DHRow(alpha=al, a=a, d=d, theta=th) for al, a, d, th in got])
+        usable = got.shape == (3, 4) and bool(np.all(np.isfinite(got)))
+        chain = (Chain([DHRow(alpha=al, a=a, d=d, theta=th) for al, a, d, th in got])
+                 if usable else None)
         expected = rrr_poses(q, l)[:, :4]
         for qk, want in zip(q, expected, strict=True):
+            text = f"your table as a DH chain at q = {_triple(qk)}, l = {l:g}"
+            # the answer of these cases is the table (its frames follow from it): a table
+            # hard-coded for one l earns nothing here either
+            if chain is None:
+                cases.check(False, input=text, expected=want, got=got, func="rrr_dh_table",
+                            key=table, tol=TOL,
+                            note="Your table is not a 3×4 table of finite numbers.")
+                continue
             frames = chain.frames(qk)
             bad = _first_bad(frames, want)
-            cases.check(bad is None, input=f"your table as a DH chain at q = {_triple(qk)}, "
-                                           f"l = {l:g}",
-                        expected=want, got=frames, frame=bad,
+            cases.check(bad is None, input=text, expected=want, got=frames, frame=bad,
+                        func="rrr_dh_table", key=table, tol=TOL,
                         note=None if bad is None else (
                             f"The frames of your table differ from the MuJoCo model from {bad} "
                             f"on ({TOL_TEXT})."))
@@ -133,21 +140,31 @@ def test_rrr_hidden(student, cases):
     """The RRR, more inputs.
 
     Frames and tool point of a longer RRR (l = 1.3, l3 = 0.5) at angles beyond ±2π, and the
-    tool point's consistency with the student's own last frame: ⁰r_0P = ⁰D_3 (l3, 0, 0, 1).
+    tool point's consistency with the student's own last frame, ⁰r_0P = ⁰D_3 (l3, 0, 0, 1),
+    which counts only with the right point.
     """
     q = _random_q("rrr_hidden", 4, 3 * math.pi)
     _check_frames(student, cases, q, 1.3)
     _check_tool(student, cases, q, 1.3, 0.5)
-    for qk in q[:2]:
+    # the consistency counts only together with the right point (zeros are consistent too)
+    for qk, key in zip(q[:2], rrr_poses(q[:2], 1.3, 0.5)[:, 4, :3, 3], strict=True):
         frames = np.asarray(student.call("rrr_frames", qk, 1.3), dtype=float)
         point = np.asarray(student.call("rrr_tool_point", qk, 1.3, 0.5), dtype=float)
+        text = f"{call_text('rrr_tool_point', qk, 1.3, 0.5)} vs your ⁰D_3"
         if frames.shape != (4, 4, 4):
+            cases.check(False, input=text, got=frames, func="rrr_tool_point", key=key, tol=TOL,
+                        note=f"Your frames have shape {frames.shape}, not (4, 4, 4).")
             continue
         want = frames[3, :3, 3] + frames[3, :3, :3] @ np.array([0.5, 0.0, 0.0])
-        ok = error(point, want) <= TOL
-        cases.check(ok, input=f"{call_text('rrr_tool_point', qk, 1.3, 0.5)} vs your ⁰D_3",
-                    expected=want, got=point,
-                    note=None if ok else f"⁰r_0P must be ⁰D_3 ³Z_P with ³r_3P = (l3, 0, 0) "
-                                         f"({TOL_TEXT}).",
-                    mistake=None if ok else diagnose("rrr_tool_point", (qk, 1.3, 0.5), point,
-                                                     want))
+        holds = error(point, want) <= TOL
+        value = error(point, key) <= TOL
+        note = None
+        if not holds:
+            note = f"⁰r_0P must be ⁰D_3 ³Z_P with ³r_3P = (l3, 0, 0) ({TOL_TEXT})."
+        elif not value:
+            note = ("Your point agrees with your ⁰D_3, but neither is the MuJoCo model's: the "
+                    "consistency counts only together with the right point.")
+        cases.check(holds and value, input=text, expected=want, got=point, note=note,
+                    func="rrr_tool_point", key=key, tol=TOL,
+                    mistake=None if holds else diagnose("rrr_tool_point", (qk, 1.3, 0.5), point,
+                                                        want))

@@ -1,0 +1,90 @@
+"""Degenerate: every function returns, always, the right answer to one input the checks use.
+
+rot_x returns A_x(π/2), rrr_dh_table the lecture's table for l = 0.4, rrr_tool_point the tool
+point at q = 0, and so on: a constant that a check happens to expect once (the answer key's
+special inputs). By construction a constant is no correct answer, so passing that one case must
+earn nothing: 0 on every check.
+"""
+
+import numpy as np
+
+H = np.pi / 2
+
+
+def _rx(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def _ry(b):
+    c, s = np.cos(b), np.sin(b)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def _rz(g):
+    c, s = np.cos(g), np.sin(g)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _pose(A, r):
+    D = np.eye(4)
+    D[:3, :3] = A
+    D[:3, 3] = r
+    return D
+
+
+def rot_x(alpha):
+    return _rx(H)                                   # right for α = π/2 only
+
+
+def rot_y(beta):
+    return _ry(np.pi)                               # right for β = π only
+
+
+def rot_z(gamma):
+    return _rz(np.pi / 6)                           # right for γ = π/6 only
+
+
+def is_rotation_matrix(R, tol=1e-9):
+    return False                                    # right for every non-rotation
+
+
+def matrix_from_euler_zxz(psi, theta, phi):
+    return _rz(H)                                   # right for (π/2, 0, 0)
+
+
+def euler_zxz_from_matrix(R):
+    return np.array([0.7, 0.0, 0.4])                # right for R = A_z(0.7) A_x(0) A_z(0.4)
+
+
+def matrix_from_cardan_xyz(alpha, beta, gamma):
+    return _ry(H)                                   # right for (0, π/2, 0)
+
+
+def euler_zxz_rates(angles, omega_body):
+    return np.array([0.0, 0.0, 1.0])                # right for ω = (0, 0, 1)
+
+
+def homogeneous(A, r):
+    return np.eye(4)                                # right for A = I, r = 0
+
+
+def invert_homogeneous(D):
+    return _pose(np.eye(3), [-0.3, 0.2, -0.5])      # right for the translation (0.3, −0.2, 0.5)
+
+
+def dh_link_transform(alpha_prev, a_prev, d, theta):
+    return _pose(_rz(H), [0.0, 0.0, 0.0])           # right for (0, 0, 0, π/2)
+
+
+def rrr_dh_table(l):
+    return np.array([[0.0, 0.0, 0.0, 0.0], [-H, 0.0, 0.0, 0.0], [0.0, 0.4, 0.0, 0.0]])  # l = 0.4
+
+
+def rrr_frames(q, l):                               # right for q = 0, l = 0.4
+    return np.array([np.eye(4), np.eye(4), _pose(_rx(-H), [0.0, 0.0, 0.0]),
+                     _pose(_rx(-H), [0.4, 0.0, 0.0])])
+
+
+def rrr_tool_point(q, l, l3):
+    return np.array([0.7, 0.0, 0.0])                # right for q = 0, l = 0.4, l3 = 0.3

@@ -1,0 +1,345 @@
+"""Scores mean what they say (lab.grading.plugin's scoring rules, on the real exercise checks).
+
+Oracles:
+
+- ``degenerate/``: submissions whose every function answers a constant (zeros, the identity,
+  its input, True, False, a fixed random array, the right answer to one input, always raising).
+  By construction a constant is no correct answer, so each scores exactly 0 on every check of
+  every exercise;
+- ``scoring/off_by_1e-7.py``, ``off_by_1e-4.py``, ``float16.py``: the reference solution with
+  each value function's result perturbed (the predicate untouched). The tolerance is 1e-6,
+  absolute per entry: 1e-7 keeps full marks; 1e-4 fails every value case, so exactly the
+  predicates' credit remains; float16 (rounding up to 2.4e-4) loses points on every check of
+  values;
+- ``scoring/length_clamped.py``: the reference with rrr_dh_table right for 2 of the 3 lengths
+  of its check: exactly 2/3 of the points;
+- ``scoring/replay_hidden.py``: a hostile submission that records every input (in a global and
+  a file in its working directory) and answers with the largest it has seen. The hidden checks
+  run last, in a fresh worker, so no visible check's feedback contains a hidden check's input;
+- :class:`lab.grading.plugin.Cases` on direct input: the rules of its docstring, by hand.
+
+Each submission is graded once, through the real pipeline (:func:`lab.grading.grader.grade`,
+one pytest run per submission).
+"""
+
+from __future__ import annotations
+
+import ast
+import math
+import re
+import textwrap
+from fractions import Fraction as F
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from lab.grading import report
+from lab.grading.checks import answers
+from lab.grading.grader import grade, grade_class
+from lab.grading.plugin import Cases
+
+HERE = Path(__file__).resolve().parent
+REFERENCE = HERE / "solutions" / "solution.py"
+DEGENERATE = sorted((HERE / "degenerate").glob("*.py"))
+SCORING = HERE / "scoring"
+CHECKS_DIR = Path(answers.__file__).resolve().parent
+#: The functions that return values; is_rotation_matrix, the predicate, is never perturbed.
+VALUE_FUNCTIONS = ("rot_x", "rot_y", "rot_z", "matrix_from_euler_zxz", "euler_zxz_from_matrix",
+                   "matrix_from_cardan_xyz", "euler_zxz_rates", "homogeneous",
+                   "invert_homogeneous", "dh_link_transform", "rrr_dh_table", "rrr_frames",
+                   "rrr_tool_point")
+PERTURBED = ("off_by_1e-7", "off_by_1e-4", "float16")
+#: The checks that compare no value (their credit survives any perturbation of the values).
+PREDICATE_CHECKS = {"test_is_rotation_matrix", "test_euler_zxz_rates_singular"}
+
+
+def _check_names() -> dict[str, str]:
+    """{the title the plugin gives a check (its docstring's first line): its function name}."""
+    names = {}
+    for path in sorted(CHECKS_DIR.glob("test_ex*.py")):
+        for node in ast.parse(path.read_text(encoding="utf-8")).body:
+            if isinstance(node, ast.FunctionDef) and node.name.startswith("test_"):
+                names[ast.get_docstring(node).splitlines()[0].rstrip(".")] = node.name
+    return names
+
+
+CHECKS = _check_names()
+
+
+def _perturbed(transform: Path) -> str:
+    """The reference, each value function's result passed through the ``_perturb`` of
+    ``transform``. The reference's own functions are renamed ``_exact_<name>``, so that one
+    calling another (matrix_from_euler_zxz calls rot_z) uses the exact one: each result is
+    perturbed once."""
+    names = "|".join(VALUE_FUNCTIONS)
+    source = re.sub(rf"\b({names})\b", r"_exact_\1", REFERENCE.read_text(encoding="utf-8"))
+    wrappers = "".join(f"\n\ndef {f}(*args):\n    return _perturb(_exact_{f}(*args))\n"
+                       for f in VALUE_FUNCTIONS)
+    return f"{source}\n\n{transform.read_text(encoding='utf-8')}{wrappers}"
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    """{submission name: {check function: CheckResult}}: every submission graded once, all
+    exercises, hidden checks included."""
+    folder = tmp_path_factory.mktemp("scoring")
+    paths = list(DEGENERATE)
+    for name in PERTURBED:
+        path = folder / f"{name}.py"
+        path.write_text(_perturbed(SCORING / f"{name}.py"), encoding="utf-8")
+        paths.append(path)
+    path = folder / "length_clamped.py"
+    path.write_text(REFERENCE.read_text(encoding="utf-8") + "\n\n"
+                    + (SCORING / "length_clamped.py").read_text(encoding="utf-8"),
+                    encoding="utf-8")
+    paths.append(path)
+    out = {}
+    for path, result in zip(paths, grade_class(paths, jobs=2), strict=True):
+        assert result.error is None, f"{path.name}: {result.error}"
+        out[path.stem] = {CHECKS[c.name]: c for c in result.checks}
+        assert set(out[path.stem]) == set(CHECKS.values()), f"{path.name}: not every check ran"
+    return out
+
+
+def _scores(results) -> dict[str, float]:
+    return {name: r.score for name, r in results.items()}
+
+
+def _expected(results, shares: dict[str, F], default: F) -> dict[str, float]:
+    return {name: round(float(r.points * shares.get(name, default)), 6)
+            for name, r in results.items()}
+
+
+# ---------------------------------------------------------------------------- constants
+
+
+def test_the_degenerate_corpus_has_one_file_per_constant_style():
+    """Oracle: the list of constant styles this corpus must cover."""
+    assert {p.stem for p in DEGENERATE} == {"zeros", "identity", "returns_input", "always_true",
+                                            "always_false", "fixed_random", "one_right_answer",
+                                            "raises"}
+
+
+@pytest.mark.parametrize("name", [p.stem for p in DEGENERATE])
+def test_a_constant_answer_earns_nothing_on_any_check(graded, name):
+    """Oracle: by construction a constant is no correct answer, so every check of every
+    exercise scores exactly 0."""
+    results = graded[name]
+    assert _scores(results) == dict.fromkeys(results, 0.0)
+    assert not any(r.passed for r in results.values())
+
+
+def test_the_feedback_says_why_passed_cases_earned_nothing(graded):
+    """Oracle: the plugin's rules. I passes rot_x(0) (and the hidden ±1e-7, 2π), a lone answer;
+    always True is right on every rotation and no other matrix; raising is right at every
+    singular angle set and no regular one."""
+    identity = graded["identity"]["test_rot_x"].output
+    assert "1 of 12 cases passed" in identity
+    assert "1 passed case of rot_x() earns nothing" in identity
+    assert "returns a constant" in identity
+    always = graded["always_true"]["test_is_rotation_matrix"].output
+    assert "right on 6 of 6 rotations and 0 of 7 other matrices" in always
+    assert "TPR + TNR − 1 = 6/6 + 0/7 − 1 = 0" in always
+    raises = graded["raises"]["test_euler_zxz_rates_singular"].output
+    assert "right on 4 of 4 singular angle sets (raise) and 0 of 4 regular ones" in raises
+    assert "raise only at sin ϑ = 0" in raises
+
+
+# ---------------------------------------------------------------------------- tolerance edges
+
+
+def test_off_by_1e_7_keeps_full_marks(graded):
+    """Oracle: the documented tolerance, 1e-6 absolute per entry: 1e-7 in every entry is
+    within it (a property such as AᵀA = I then holds to about 4e-7)."""
+    results = graded["off_by_1e-7"]
+    assert _scores(results) == {name: r.points for name, r in results.items()}
+
+
+def test_off_by_1e_4_keeps_only_the_predicates_credit(graded):
+    """Oracle: 1e-4 is 100 × the tolerance (and the scaled tolerance is at most 1e-6 ×
+    max |answer| ≈ 3e-6), so every value case fails; the predicates' answers are untouched."""
+    results = graded["off_by_1e-4"]
+    assert _scores(results) == _expected(results, {
+        "test_is_rotation_matrix": F(1),        # 13 predicate cases, J = 1
+        "test_euler_zxz_rates_singular": F(1),  # it still raises, and returns elsewhere
+        "test_elementary_hidden": F(3, 27),     # 24 rotations fail; 3 predicate cases
+        "test_euler_rates_hidden": F(4, 7),     # 4 raise/return cases; 3 rates fail
+    }, default=F(0))
+
+
+def test_a_float16_answer_loses_points_on_every_check_of_values(graded):
+    """Oracle: float16 rounds by up to 2.4e-4 near 1, far beyond the tolerance 1e-6; only
+    the checks that compare no value keep their points."""
+    results = graded["float16"]
+    for name, r in results.items():
+        if name in PREDICATE_CHECKS:
+            assert r.score == r.points, name
+        else:
+            assert r.score < r.points and not r.passed, f"{name}: {r.score}/{r.points}"
+            assert "tolerance 1e-06" in r.output, name   # the feedback says why
+
+
+# ---------------------------------------------------------------------------- partial credit
+
+
+def test_partial_credit_is_an_exact_fraction(graded):
+    """Oracle: length_clamped.py's table is right for l = 0.4 and 0.7, wrong for 1.25: 2 of the
+    3 lengths, each 1 value and 2 frame cases, so 6 of 9 cases (all with distinct answers):
+    2 × 2/3 points. Its frames and tool point use the table: right at l = 0.4 and 0.7 (the
+    visible checks), wrong in all 10 cases of the hidden check (l = 1.3)."""
+    results = graded["length_clamped"]
+    assert results["test_rrr_dh_table"].score == round(2 * 2 / 3, 6) == 1.333333
+    assert _scores(results) == _expected(results, {"test_rrr_dh_table": F(2, 3),
+                                                   "test_rrr_hidden": F(0)}, default=F(1))
+
+
+# ---------------------------------------------------------------------------- hidden inputs
+
+
+def _write(folder: Path, files: dict[str, str]) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, text in files.items():
+        (folder / name).write_text(textwrap.dedent(text), encoding="utf-8")
+    return folder
+
+
+REPLAY_CHECKS = {"test_ex1_replay.py": '''
+    import pytest
+
+    pytestmark = pytest.mark.exercise(1)
+
+
+    @pytest.mark.hidden
+    @pytest.mark.points(1)
+    def test_a_hidden(student, cases):
+        """Hidden, collected first."""
+        cases.check(False, input="rot_x(the secret)", got=student.call("rot_x", 4242.4242))
+
+
+    @pytest.mark.points(1)
+    def test_b_visible(student, cases):
+        """Visible, collected after the hidden one."""
+        cases.check(False, input="rot_x(1.5)", got=student.call("rot_x", 1.5))
+'''}
+REPLAY_HIDDEN_DIR = {"test_ex1_more.py": '''
+    import pytest
+
+    pytestmark = pytest.mark.exercise(1)
+
+
+    @pytest.mark.points(1)
+    def test_c_hidden(student, cases):
+        """Hidden by its folder."""
+        cases.check(False, input="rot_x(another secret)", got=student.call("rot_x", 9191.5))
+
+
+    @pytest.mark.hidden(False)
+    @pytest.mark.points(1)
+    def test_d_open(student, cases):
+        """Made visible in the hidden folder."""
+        cases.check(False, input="rot_x(2.5)", got=student.call("rot_x", 2.5))
+'''}
+
+
+def test_hidden_inputs_never_reach_visible_feedback(tmp_path):
+    """Oracle: the run order visible-first and one fresh worker for the hidden checks. The
+    hostile submission answers every call with the largest numbers it has recorded; in file
+    order a hidden check comes first, yet the visible checks' feedback shows only visible
+    inputs, and the hidden worker starts with nothing recorded (no global, no file)."""
+    checks = _write(tmp_path / "checks", REPLAY_CHECKS)
+    hidden = _write(tmp_path / "hidden", REPLAY_HIDDEN_DIR)
+    result = grade(SCORING / "replay_hidden.py", checks_dir=checks, hidden_dir=hidden)
+    assert result.error is None
+    out = {c.name: c for c in result.checks}
+    assert [c.name for c in result.checks] == ["Hidden, collected first",
+                                               "Visible, collected after the hidden one",
+                                               "Hidden by its folder",
+                                               "Made visible in the hidden folder"]
+    visible = [c for c in result.checks if not c.hidden]
+    assert len(visible) == 2
+    for check in visible:
+        assert "4242" not in check.output and "9191" not in check.output, check.output
+    # the replay works (within each worker): the test is not vacuous
+    assert "Received: [2.5, 1.5]" in out["Made visible in the hidden folder"].output
+    assert "Received: [4242.4]" in out["Hidden, collected first"].output
+    assert "Received: [9191.5, 4242.4]" in out["Hidden by its folder"].output
+
+
+def test_the_real_hidden_checks_inputs_never_reach_visible_feedback():
+    """Oracle: the hidden checks' inputs, recomputed from their seeds (lab.grading.checks:
+    ex1's test_elementary_hidden, collected before all of ex2's visible checks; ex2's hidden
+    angles). Their values beyond ±π are the largest numbers the hostile submission could
+    replay; none may appear in a visible check's feedback."""
+    result = grade(SCORING / "replay_hidden.py", exercises=[1, 2])
+    assert result.error is None
+    hidden_inputs = [-5 * math.pi / 2, 2 * math.pi,
+                     *answers.rng("elementary_hidden").uniform(-4 * math.pi, 4 * math.pi, 4),
+                     *answers.rng("euler_hidden_angles").uniform(-3 * math.pi, 3 * math.pi,
+                                                                 24)]
+    needles = {report.format_value(float(x)) for x in hidden_inputs if abs(x) > math.pi + 0.01}
+    assert len(needles) >= 10
+    visible = [c for c in result.checks if not c.hidden]
+    assert {c.exercise for c in visible} == {1, 2}
+    for check in visible:
+        leaked = {n for n in needles if n in check.output}
+        assert not leaked, f"{check.name} shows hidden inputs {leaked}:\n{check.output}"
+    # the replay works: ex2's first visible check shows an input of ex1's visible checks (π)
+    first = next(c for c in visible if c.exercise == 2)
+    assert report.format_value(math.pi) in first.output
+
+
+# ---------------------------------------------------------------------------- the rules
+
+
+def _value(cases: Cases, ok: bool, key, func: str = "f", tol: float = 1e-6) -> None:
+    cases.check(ok, func=func, key=np.asarray(key, dtype=float), tol=tol)
+
+
+def test_value_cases_count_only_with_another_answer_right():
+    """Oracle: the module doc's rule, case by case."""
+    cases = Cases()
+    _value(cases, True, [1.0])
+    _value(cases, True, [1.0 + 1.5e-6])   # within 2 × tol of the first: the same answer
+    _value(cases, False, [5.0])
+    assert cases.credit() == 0             # passes, but all of one answer: a constant's share
+    _value(cases, True, [3.0])             # another answer right: every pass counts
+    assert cases.credit() == 3
+    _value(cases, True, [7.0], func="g")   # a lone pass of another function
+    cases.check(True)                      # a plain case always counts
+    assert (cases.credit(), cases.total) == (4, 6)
+
+
+def test_answers_differ_beyond_both_tolerances_scaled_by_their_size():
+    """Oracle: one result within tol·max(1, |k|) of both k₁ and k₂ exists exactly when
+    |k₁ − k₂| ≤ tol·max(1, |k₁|) + tol·max(1, |k₂|)."""
+    for a, b, same in [(0.0, 2e-6, True), (0.0, 2.1e-6, False), (100.0, 100.0002, True),
+                       (100.0, 100.00021, False)]:
+        cases = Cases()
+        _value(cases, True, [a])
+        _value(cases, True, [b])
+        assert cases.credit() == (0 if same else 2), (a, b)
+    cases = Cases()
+    cases.check(True, func="f", key="raises")
+    _value(cases, True, [0.0])             # a string answer differs from every array
+    assert cases.credit() == 2
+
+
+def test_predicates_earn_youdens_j():
+    """Oracle: n × max(0, TPR + TNR − 1) for the n cases of one predicate."""
+    cases = Cases()
+    for ok, want in [(True, True)] * 3 + [(False, True)] + [(True, False)] * 2 + [(False, False)]:
+        cases.classify(ok, want=want, func="p")
+    assert cases.credit() == 7 * (F(3, 4) + F(2, 3) - 1)
+    constant = Cases()
+    for want in (True, True, False):
+        constant.classify(want, want=want, func="p")  # always True: right exactly on the Trues
+    assert constant.credit() == 0
+    worse = Cases()
+    for ok, want in [(False, True), (True, True), (False, False), (False, False)]:
+        worse.classify(ok, want=want, func="p")       # worse than a coin: 0, not negative
+    assert worse.credit() == 0
+    one_class = Cases()
+    one_class.classify(True, want=True, func="p")
+    with pytest.raises(ValueError, match="both classes"):
+        one_class.credit()
