@@ -43,12 +43,14 @@ def _libc():
     return libc
 
 
-def isolate(hide, uid, gid, measures, on_fork_parent, tmp_bytes=_TMP_SIZE) -> str | None:
+def isolate(hide, uid, gid, measures, on_fork_parent, tmp_bytes=_TMP_SIZE, keep=()
+            ) -> str | None:
     """Enter new namespaces (each best effort); the new scratch directory, or None.
 
     ``hide``: directories to cover with an empty mode-000 tmpfs. ``uid``/``gid``: the owner of
     the new scratch directory (on the private ``/tmp``); ``tmp_bytes`` the size of each private
-    tmpfs. ``measures``: names of the steps that
+    tmpfs; ``keep``: paths the worker still needs (the numpy runtime, the interpreter): a
+    temporary directory that holds one keeps its real contents. ``measures``: names of the steps that
     worked are appended. ``on_fork_parent(child_pid)``: called in the parent once the PID
     namespace's first process exists; it must not return (it waits and exits).
     """
@@ -62,13 +64,16 @@ def isolate(hide, uid, gid, measures, on_fork_parent, tmp_bytes=_TMP_SIZE) -> st
                                    b"size=4k,mode=000") == 0 for p in hide):
             measures.append("hidden_paths")
         tmp_opts = f"size={int(tmp_bytes)},mode=1777".encode()
-        if all(not os.path.isdir(p) or libc.mount(b"tmpfs", p.encode(), b"tmpfs",
-                                                   MS_NOSUID | MS_NODEV, tmp_opts) == 0
-               for p in PRIVATE_TMP):
+        kept = [os.path.realpath(k) for k in keep]
+        covered = [p for p in PRIVATE_TMP if os.path.isdir(p) and not any(
+            k == p or k.startswith(p + "/") for k in kept)]
+        if all(libc.mount(b"tmpfs", p.encode(), b"tmpfs", MS_NOSUID | MS_NODEV, tmp_opts) == 0
+               for p in covered) and "/tmp" in covered:
             scratch = "/tmp/scratch"
             os.mkdir(scratch, 0o700)
             os.chown(scratch, uid, gid)
-            measures.append("private_tmp")
+            if len(covered) == len([p for p in PRIVATE_TMP if os.path.isdir(p)]):
+                measures.append("private_tmp")
         if libc.unshare(CLONE_NEWPID) == 0:
             pid = os.fork()
             if pid:

@@ -99,7 +99,8 @@ MAX_NUMBERS = 10_000  # numbers in one result (a 4x4 frame for 600 configuration
 
 WORKER = Path(__file__).resolve().with_name("worker.py")
 _LAB_DIR = Path(__file__).resolve().parents[1]
-_AUTOGRADER_HIDE = ("/autograder/source", "/autograder/results")
+_AUTOGRADER = Path(os.environ.get("AUTOGRADER_ROOT") or "/autograder")
+_AUTOGRADER_HIDE = (str(_AUTOGRADER / "source"), str(_AUTOGRADER / "results"))
 #: The isolation layers, each applied where the machine allows it (all by default).
 LAYERS = ("landlock", "uid", "namespaces")
 #: The environment variable that narrows :data:`LAYERS` (comma-separated; for testing what

@@ -401,7 +401,9 @@ def main():
             _NAMESPACES = _load_sibling("namespaces")
             new = _NAMESPACES.isolate(init.get("hide", []), init["uid"], init["gid"], measures,
                                       lambda child: _outside_pid_namespace(init, child),
-                                      limits.get("disk_bytes", 64 * 1024**2))
+                                      limits.get("disk_bytes", 64 * 1024**2),
+                                      keep=[*init["paths"], *init.get("runtime", []),
+                                            sys.executable])
             if "pid_namespace" in measures:
                 global _MAIN_PID
                 _MAIN_PID, parent = _getpid(), 0
