@@ -50,8 +50,8 @@ def isolate(hide, uid, gid, measures, on_fork_parent, tmp_bytes=_TMP_SIZE, keep=
     ``hide``: directories to cover with an empty mode-000 tmpfs. ``uid``/``gid``: the owner of
     the new scratch directory (on the private ``/tmp``); ``tmp_bytes`` the size of each private
     tmpfs; ``keep``: paths the worker still needs (the numpy runtime, the interpreter): a
-    temporary directory that holds one keeps its real contents. ``measures``: names of the steps that
-    worked are appended. ``on_fork_parent(child_pid)``: called in the parent once the PID
+    temporary directory that holds one keeps its real contents. ``measures``: names of the
+    steps that worked are appended. ``on_fork_parent(child_pid)``: called in the parent once the PID
     namespace's first process exists; it must not return (it waits and exits).
     """
     libc = _libc()
