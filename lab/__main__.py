@@ -102,18 +102,52 @@ def _cmd_render(args) -> int:
     return 0
 
 
+def _off_sys_path(folder: str) -> None:
+    """Take ``folder`` (where the students' files are) off this process's ``sys.path``:
+    ``python -m lab`` run from a class folder puts it first, and the grader's later imports
+    (``csv``, ``numpy`` …) would find a student's file of that name. Only ``python -I -m lab``
+    also covers the modules imported before this runs; the check run is always ``-I``."""
+    import os
+
+    try:
+        here = os.path.realpath(folder)
+        sys.path[:] = [p for p in sys.path if os.path.realpath(p or os.curdir) != here]
+    except (OSError, ValueError):
+        pass
+
+
 def _cmd_grade(args) -> int:
-    from lab.grading import grader
+    import os
+
+    if args.check_isolation:
+        from lab.grading.grader import CHECKS_DIR
+        from lab.grading.probe import run_probe
+
+        result = run_probe(CHECKS_DIR, args.hidden_dir)
+        print(f"Sandbox: {result.summary()}")
+        if not result.isolated:
+            print(result.refusal())
+        return 0 if result.isolated else 1
+    if args.submission is None:
+        raise _BadInput("grade needs a SUBMISSION (a notebook, a .py or a folder), or "
+                        "--check-isolation")
+    target = args.submission
+    _off_sys_path(target if os.path.isdir(target) else os.path.dirname(target) or os.curdir)
+    from lab.grading import grader, report  # after: its imports must not come from there
 
     if args.jobs < 1:
         raise _BadInput(f"--jobs must be a positive count; got {args.jobs}")
     try:
         text, ok = grader.grade_and_write(
-            args.submission, jobs=args.jobs, json_path=args.json, csv_path=args.csv,
+            target, jobs=args.jobs, json_path=args.json, csv_path=args.csv,
             exercises=args.exercise, include_hidden=not args.no_hidden,
             hidden_dir=args.hidden_dir)
+    except grader.IsolationError as exc:
+        raise _BadInput(str(exc)) from None
+    except (ValueError, grader.GraderError) as exc:  # messages may quote a student's file
+        raise _BadInput(report.safe_text(exc, report.BLOCK_CHARS, lines=True)) from None
     except OSError as exc:
-        raise _BadInput(f"cannot write the results: {exc}") from None
+        raise _BadInput(f"cannot write the results: {report.safe_text(exc)}") from None
     print(text)
     return 0 if ok else 1
 
@@ -256,10 +290,17 @@ def build_parser() -> argparse.ArgumentParser:
         "mathematics and scores partial credit per case. Prints the report, exercise by "
         "exercise. Exit 0 for full marks, 1 otherwise, 2 on bad input. Given a folder, grades "
         "every *.ipynb and *.py in it (--jobs at a time) and prints a summary; exit 0 if every "
-        "file could be graded, 1 if not.",
+        "file could be graded, 1 if not. The --json and --csv files of an earlier run are "
+        "removed first: a run that fails leaves none. Before grading, a sandboxed probe "
+        "checks that the student's code can reach nothing but the standard library, numpy "
+        "and its scratch folder; official grading (--json, a folder, --hidden-dir) refuses "
+        "with exit 2 when it can.",
     )
-    p.add_argument("submission", metavar="SUBMISSION",
+    p.add_argument("submission", metavar="SUBMISSION", nargs="?",
                    help="the notebook or .py file, or a folder of them (a class)")
+    p.add_argument("--check-isolation", action="store_true",
+                   help="only run the sandbox probe and print what the student's code could "
+                   "reach here (exit 0 isolated, 1 not)")
     p.add_argument("--exercise", type=int, action="append", metavar="N",
                    help="grade only exercise N (repeatable)")
     p.add_argument("--json", metavar="PATH",

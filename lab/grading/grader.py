@@ -9,6 +9,13 @@ writes as JSON. The student's code runs in a third process, started by the plugi
 process down: if the check run dies, times out or leaves no results, every check scores 0 and
 :attr:`GradeResult.error` says why.
 
+The check run imports nothing a student could write: the checks (and ``--hidden-dir``) are
+copied into a private (0700) run folder and collected from there, with that folder as pytest's
+rootdir and confcutdir, ``--noconftest`` (a ``conftest.py`` anywhere, even in the copy, is
+never loaded; a hidden check keeps its fixtures in its own file), no cache provider, no plugin
+autoloading, and an isolated interpreter (``python -I``: neither the working directory nor
+``PYTHONPATH`` on ``sys.path``; the lab is found as installed in the environment).
+
 :func:`grade_class` grades many files in parallel (threads, each waiting on its own
 subprocesses). The reports, Gradescope's ``results.json`` and the gradebook are in
 :mod:`lab.grading.report`.
@@ -19,14 +26,17 @@ from __future__ import annotations
 import json
 import math
 import os
+import shutil
 import signal
+import stat
 import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import asdict, dataclass, field, is_dataclass
+from contextlib import contextmanager
+from dataclasses import asdict, dataclass, field, is_dataclass, replace
 from pathlib import Path
 
 from lab.grading import report
@@ -49,6 +59,29 @@ class ChecksError(ValueError):
     """The checks themselves cannot run (a check without points, a file that does not import,
     no check for the exercises asked for): the instructor's to fix, the same for every
     student."""
+
+
+class IsolationError(ValueError):
+    """Official grading refused: the sandbox's probe could reach a canary on this machine (the
+    message, :meth:`lab.grading.probe.ProbeResult.refusal`, names what and which layer is
+    missing)."""
+
+
+class GraderError(RuntimeError):
+    """The grader itself could not work on this machine (its temporary files, a full disk,
+    starting the check run): neither the student's fault nor the checks'. The message names
+    the operation and the path."""
+
+
+@contextmanager
+def _doing(what: str, path) -> Iterator[None]:
+    """Turn an ``OSError`` of the grader's own file operations into a :class:`GraderError`
+    that says ``what`` it was doing with ``path``."""
+    try:
+        yield
+    except OSError as exc:
+        why = exc.strerror or str(exc) or type(exc).__name__
+        raise GraderError(f"the grader could not {what} {str(path)!r}: {why}") from exc
 
 
 @dataclass(frozen=True)
@@ -85,6 +118,9 @@ class GradeResult:
     dropped: tuple[str, ...] = ()
     execution_time: float = 0.0
     error: str | None = None
+    #: The sandbox probe's result for this run (:class:`lab.grading.probe.ProbeResult`), when
+    #: one was made (``python -m lab grade`` always makes one); the report states it.
+    isolation: object | None = None
 
     @property
     def score(self) -> float:
@@ -128,15 +164,23 @@ def _limits_json(limits) -> str | None:
 
 
 def _check_submission_path(path) -> Path:
+    """The submission's absolute path, its own (a symbolic link is refused, not followed)."""
     p = Path(path)
-    if not p.exists():
-        raise ValueError(f"no such submission: {str(p)!r}")
-    if not p.is_file():
+    try:
+        info = os.lstat(p)
+    except FileNotFoundError:
+        raise ValueError(f"no such submission: {str(p)!r}") from None
+    except OSError as exc:
+        raise ValueError(f"cannot read the submission {str(p)!r}: {exc.strerror}") from None
+    if stat.S_ISLNK(info.st_mode):
+        raise ValueError(f"the submission {str(p)!r} is a symbolic link; the grader grades "
+                         f"only the file itself, not a link")
+    if not stat.S_ISREG(info.st_mode):
         raise ValueError(f"the submission {str(p)!r} is not a file")
     if p.suffix not in SUFFIXES:
         raise ValueError(f"the submission {str(p)!r} must be a notebook (.ipynb) or a Python "
                          f"file (.py)")
-    return p.resolve()
+    return Path(os.path.realpath(p.parent)) / p.name
 
 
 def _check_dir(path, what: str) -> Path:
@@ -196,9 +240,11 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
     :class:`~lab.grading.sandbox.Limits` (default: the sandbox's defaults). ``checks_dir``
     replaces ``lab/grading/checks`` (for testing the grader). ``timeout`` bounds the whole run.
 
-    Raises ValueError for input the caller must fix: no such file, a file the grader cannot
-    read; :class:`ChecksError` (a ValueError) when no check is selected or the checks are
-    broken (no points, a file that does not import; the message is pytest's).
+    Raises ValueError for input the caller must fix: no such file, a symbolic link, a file the
+    grader cannot read (too large, nested too deeply: see :mod:`lab.grading.source`);
+    :class:`ChecksError` (a ValueError) when no check is selected or the checks are broken (no
+    points, a file that does not import; the message is pytest's); :class:`GraderError` when
+    the machine fails the grader (a full disk, its temporary files).
     """
     from lab.grading.source import load_submission
 
@@ -216,27 +262,19 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
     exercises = sorted(set(exercises)) if exercises is not None else None
     limits_json = _limits_json(limits)
 
-    with tempfile.TemporaryDirectory(prefix="lab-grade-") as run:
-        run_dir = Path(run)
-        os.chmod(run_dir, 0o700)  # the student's process (another user when root) stays out
-        (run_dir / "pytest.ini").write_text(_PYTEST_INI)
+    with _run_dir() as run_dir:
         results_path = run_dir / "lab-results.json"
-        roots = [str(checks)] + ([str(hidden)] if hidden else [])
-        cmd = [sys.executable, "-m", "pytest", "-p", "lab.grading.plugin", "-q",
-               "-p", "no:cacheprovider", "-c", str(run_dir / "pytest.ini"),
-               "--rootdir", str(run_dir), "--confcutdir", os.path.commonpath(roots),
-               "--submission", str(path), "--lab-results", str(results_path), str(checks)]
-        if hidden:
-            cmd += ["--hidden-dir", str(hidden)]
+        cmd = [sys.executable, "-I", "-m", "pytest", *_private_checks(run_dir, checks, hidden),
+               "--submission", str(path), "--lab-results", str(results_path)]
         if not include_hidden:
             cmd += ["--no-hidden"]
         for n in exercises or ():
             cmd += ["--exercise", str(n)]
         if limits_json is not None:
             cmd += ["--lab-limits", limits_json]
-        env = dict(os.environ, PYTEST_DISABLE_PLUGIN_AUTOLOAD="1")
-        env.pop("PYTEST_ADDOPTS", None)
-        returncode, output, error = _run(cmd, run_dir, env, timeout)
+        # everything is ready and nothing of the student's has run: the place for a check of
+        # the sandbox before the run
+        returncode, output, error = _run(cmd, run_dir, _pytest_env(), timeout)
 
         if returncode in (2, 3, 4) and not results_path.exists():
             # the checks did not collect (pytest 2: collection errors, 4: usage error such as
@@ -250,14 +288,13 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
         if error is None and returncode not in (0, 1):
             error = (f"the check run ended with exit code {returncode}"
                      + (f": {_reason(output)}" if output.strip() else ""))
-        try:
-            data = json.loads(results_path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            data = []
-            error = error or "the check run left no results"
-        except ValueError as exc:
-            data = []
-            error = error or f"the check run left unreadable results ({exc})"
+        with _doing("read the check run's results", results_path):
+            try:
+                data = json.loads(results_path.read_text(encoding="utf-8"))
+            except FileNotFoundError:
+                data, error = [], error or "the check run left no results"
+            except ValueError as exc:
+                data, error = [], error or f"the check run left unreadable results ({exc})"
         try:
             results = _parse_results(data, error)
         except (KeyError, TypeError, ValueError) as exc:
@@ -266,15 +303,59 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
                        execution_time=time.monotonic() - start, error=error)
 
 
+@contextmanager
+def _run_dir() -> Iterator[Path]:
+    """A private (0700) temporary folder for one check run, removed afterwards."""
+    with _doing("create a private folder in", tempfile.gettempdir()):
+        tmp = tempfile.TemporaryDirectory(prefix="lab-grade-", ignore_cleanup_errors=True)
+    with tmp as run:
+        run_dir = Path(run)
+        with _doing("make private", run_dir):
+            os.chmod(run_dir, 0o700)  # mkdtemp's mode; the student's process stays out
+        yield run_dir
+
+
+def _private_checks(run_dir: Path, checks: Path, hidden: Path | None) -> list[str]:
+    """Copy the checks (and the hidden checks) into ``run_dir``; pytest's options that collect
+    the copies, and nothing else: the run's own ini file, rootdir and confcutdir in
+    ``run_dir``, no conftest.py, no cache."""
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache")
+    ini = run_dir / "pytest.ini"
+    with _doing("write", ini):
+        ini.write_text(_PYTEST_INI)
+    copies = {}
+    for name, source in (("checks", checks), ("hidden", hidden)):
+        if source is not None:
+            copies[name] = run_dir / name
+            with _doing(f"copy the {name} folder {str(source)!r} into", copies[name]):
+                shutil.copytree(source, copies[name], ignore=ignore)
+    options = ["-q", "--noconftest", "-p", "no:cacheprovider", "-p", "lab.grading.plugin",
+               "-c", str(ini), "--rootdir", str(run_dir), "--confcutdir", str(run_dir),
+               str(copies["checks"])]
+    if hidden is not None:
+        options += ["--hidden-dir", str(copies["hidden"])]
+    return options
+
+
+def _pytest_env() -> dict[str, str]:
+    """The check run's environment: this one without pytest's plugin and option variables
+    (``python -I`` ignores the ``PYTHON*`` ones)."""
+    env = dict(os.environ, PYTEST_DISABLE_PLUGIN_AUTOLOAD="1")
+    for name in ("PYTEST_ADDOPTS", "PYTEST_PLUGINS"):
+        env.pop(name, None)
+    return env
+
+
 def _run(cmd: list[str], cwd: Path, env: dict, timeout: float) -> tuple[int, str, str | None]:
     """Run ``cmd`` in its own session; stop the whole process group on timeout.
 
     On timeout pytest first gets SIGINT, so that it tears its fixtures down (the student's
     process with them) and writes what it has, then, after :data:`GRACE` s, SIGKILL.
     Returns (exit code, stdout + stderr, error or None)."""
-    proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            errors="replace", start_new_session=True)
+    with _doing("start the check run", cmd[0]):
+        proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                errors="replace", start_new_session=True)
     try:
         out, _ = proc.communicate(timeout=timeout)
         return proc.returncode, out, None
@@ -306,14 +387,24 @@ def _signal_group(proc: subprocess.Popen, sig: int) -> None:
 
 
 def submissions_in(directory) -> list[Path]:
-    """The submissions in ``directory``: every ``*.ipynb`` and ``*.py`` directly in it,
-    sorted by name."""
+    """The submissions in ``directory``: every ``*.ipynb`` and ``*.py`` directly in it that is
+    not a folder (a symbolic link is listed, to be refused by :func:`grade` under its own
+    name), sorted by name."""
     d = _check_dir(directory, "submissions folder")
-    files = sorted(p for p in d.iterdir() if p.is_file() and p.suffix in SUFFIXES
-                   and not p.name.startswith("."))
+    with _doing("list the submissions folder", d):
+        files = sorted(p for p in d.iterdir() if p.suffix in SUFFIXES
+                       and not p.name.startswith(".") and not stat.S_ISDIR(p.lstat().st_mode))
     if not files:
         raise ValueError(f"no .ipynb or .py file in {str(directory)!r}")
     return files
+
+
+def _failure(exc: Exception) -> str:
+    """A class run's error note for a submission whose grading raised ``exc``."""
+    if isinstance(exc, (ValueError, GraderError)) and str(exc):
+        return str(exc)
+    detail = f": {exc}" if str(exc) else ""
+    return f"the grader failed on this file: {type(exc).__name__}{detail}"
 
 
 def grade_class(paths: Sequence[Path] | str | os.PathLike, jobs: int = 1,
@@ -321,8 +412,10 @@ def grade_class(paths: Sequence[Path] | str | os.PathLike, jobs: int = 1,
     """Grade many submissions, ``jobs`` at a time; the results in the order of ``paths``.
 
     ``paths``: the files, or a folder (see :func:`submissions_in`). ``kwargs`` go to
-    :func:`grade`. A file that cannot be graded (unreadable, say) gets a result with
-    ``error`` set and no checks, so one bad file does not stop the class.
+    :func:`grade`. A file that cannot be graded (unreadable, too large, a link, a full disk,
+    any failure of the grader on it) gets a result with ``error`` set and no checks, so one bad
+    file does not stop the class; only a :class:`ChecksError` (the same for every student)
+    does.
     """
     if isinstance(paths, (str, os.PathLike)):
         paths = submissions_in(paths)
@@ -335,12 +428,50 @@ def grade_class(paths: Sequence[Path] | str | os.PathLike, jobs: int = 1,
             return grade(path, **kwargs)
         except ChecksError:
             raise  # the checks are broken or absent: every student would fail alike
-        except ValueError as exc:
-            return GradeResult(submission=Path(path), error=str(exc),
+        except Exception as exc:  # this student's file, or the machine: an error row
+            return GradeResult(submission=Path(path), error=_failure(exc),
                                execution_time=time.monotonic() - start)
 
     with ThreadPoolExecutor(max_workers=jobs) as pool:
-        return list(pool.map(one, paths))
+        futures = [pool.submit(one, path) for path in paths]
+        try:
+            return [f.result() for f in futures]
+        except ChecksError:
+            for f in futures:
+                f.cancel()
+            raise
+
+
+def verify_isolation(official: bool, siblings: Sequence[Path] = (), *, hidden_dir=None,
+                     include_hidden: bool = True, checks_dir=None, limits=None, **_):
+    """Run the sandbox probe (:mod:`lab.grading.probe`) for a grading run; its result.
+
+    ``official`` (``--json``, a class, ``--hidden-dir``, Gradescope): raise
+    :class:`IsolationError` when the probe reached a canary or could not run. Otherwise the
+    result is only reported (a student checking their own notebook is told, in one line, that
+    the run is not isolated). ``siblings``: a class's submissions (canaries for each other).
+    """
+    from lab.grading.probe import run_probe
+    from lab.grading.sandbox import Limits
+
+    if limits is not None and not isinstance(limits, Limits):
+        limits = Limits(**limits)
+    result = run_probe(checks_dir if checks_dir is not None else CHECKS_DIR,
+                       hidden_dir if include_hidden else None, siblings, limits)
+    if official and not result.isolated:
+        raise IsolationError(result.refusal())
+    return result
+
+
+def _remove_stale(paths: Iterable[Path]) -> None:
+    """Remove earlier results at ``paths``, so that a run that fails leaves none that look like
+    its own: a results file is this run's, complete (written atomically), or absent."""
+    for path in paths:
+        with _doing("remove the earlier results", path):
+            try:
+                os.unlink(path)
+            except FileNotFoundError:
+                pass
 
 
 def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
@@ -351,30 +482,44 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
     it) and a one-row gradebook at ``csv_path``; ``ok`` means full marks. A folder (a class):
     every notebook and .py graded ``jobs`` at a time, the gradebook at ``csv_path``, one
     STUDENT.json per submission in the folder ``json_path``, a summary; ``ok`` means every file
-    could be graded. Each file is written once, atomically, by this (trusted) process.
-    Returns (the text to print, ok).
+    could be graded. Each file is written once, atomically, by this (trusted) process; the
+    files this run will write are removed first, so that when it fails (bad input, broken
+    checks) no earlier result is left looking like this run's. Returns (the text to print, ok).
     """
     target = Path(submission)
+    csv_out = [Path(csv_path)] if csv_path else []
     if target.is_dir():
+        paths = submissions_in(target)
+        folder = Path(json_path) if json_path else None
+        json_out = {p: folder / f"{report.student_name(p, paths)}.json" for p in paths} \
+            if folder else {}
+        _remove_stale(csv_out + list(json_out.values()))
+        isolation = verify_isolation(True, siblings=paths, **options)
         start = time.monotonic()
-        results = grade_class(target, jobs=jobs, **options)
+        results = [replace(r, isolation=isolation)
+                   for r in grade_class(paths, jobs=jobs, **options)]
         seconds = time.monotonic() - start
         if csv_path:
             report.write_text_atomic(report.gradebook_csv(results), csv_path)
-        if json_path:
-            folder = Path(json_path)
+        if folder:
             folder.mkdir(parents=True, exist_ok=True)
-            paths = [r.submission for r in results]
-            for r in results:
-                name = report.student_name(r.submission, paths)
-                report.write_json_atomic(r.to_gradescope(), folder / f"{name}.json")
+            for r, path in zip(results, paths, strict=True):
+                report.write_json_atomic(r.to_gradescope(), json_out[path])
         text = report.format_class_summary(results, seconds, jobs)
         return text, all(r.error is None for r in results)
-    result = grade(target, **options)
+    json_out = []
     if json_path:
         out = Path(json_path)
-        if out.is_dir():
-            out = out / f"{target.stem}.json"
+        json_out = [out / f"{target.stem}.json" if out.is_dir() else out]
+    for out in json_out + csv_out:
+        if out.exists() and target.exists() and os.path.samefile(out, target):
+            raise ValueError(f"the output {str(out)!r} is the submission itself; give another "
+                             f"path")
+    _remove_stale(json_out + csv_out)
+    official = bool(json_out) or options.get("hidden_dir") is not None
+    isolation = verify_isolation(official, **options)
+    result = replace(grade(target, **options), isolation=isolation)
+    for out in json_out:
         report.write_json_atomic(result.to_gradescope(), out)
     if csv_path:
         report.write_text_atomic(report.gradebook_csv([result]), csv_path)

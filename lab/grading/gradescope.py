@@ -1,20 +1,68 @@
 """The Gradescope autograder bundle: ``python -m lab gradescope`` writes ``autograder.zip``.
 
-Gradescope unpacks the zip into ``/autograder/source``, runs ``setup.sh`` once when it builds
-the image, and ``run_autograder`` (copied to ``/autograder/run_autograder``) for every
-submission, which it places in ``/autograder/submission``; the score must end up in
-``/autograder/results/results.json`` (gradescope-autograders.readthedocs.io, "Autograder
-Specifications"). The zip holds:
+Gradescope unpacks the zip into ``/autograder/source``, runs ``setup.sh`` once, as root, when
+it builds the image, and ``run_autograder`` (copied to ``/autograder/run_autograder``) for
+every submission, which it places in ``/autograder/submission``; the working directory is
+``/autograder`` and the score must end up in ``/autograder/results/results.json``; only that
+file's ``output`` fields reach the student, the script's stdout is for the instructor
+(gradescope-autograders.readthedocs.io, "Autograder Specifications"). The zip holds:
 
-- ``setup.sh``: makes sure a Python ≥ 3.11 with venv and pip is there (apt-get on Gradescope's
+- ``setup.sh``: makes sure a Python >= 3.11 with venv and pip is there (apt-get on Gradescope's
   Ubuntu image when it is not), creates ``/autograder/venv`` and installs the bundled lab into
-  it (editable, so that the lab finds its ``models/``), with pytest;
+  it (editable, so that the lab finds its ``models/``), with pytest (skipped when that venv
+  already imports this bundle's lab); then ``python -m lab.grading.gradescope prepare``
+  (:func:`prepare`) builds the students' runtime, locks the rest away and runs the isolation
+  probe, whose verdict is printed in the build log;
 - ``run_autograder``: grades the first notebook (else the first ``.py``) of the submission with
-  ``python3 -m lab grade FILE --json results/results.json`` (``--exercise N`` when the bundle
-  is for some exercises only) and, whatever happens, leaves a valid ``results.json`` (score 0
-  and the reason when the grading could not finish);
+  ``python3 -I -m lab grade FILE --json results/results.json`` (``--exercise N`` when the bundle
+  is for some exercises only, ``--hidden-dir`` when it has hidden checks), with
+  ``LAB_STUDENT_RUNTIME`` naming the runtime, and, whatever happens, leaves a valid
+  ``results.json``: score 0 and the reason when the grading could not finish, and score 0 with
+  the grader's refusal when the grader refused to grade because the sandbox is not isolated
+  (never a silent pass);
 - ``source/``: the lab (``lab/``, ``models/``, ``pyproject.toml``, ``README.md``);
 - ``hidden/``: the instructor's hidden checks, when given (``--hidden-dir``).
+
+The image that ``setup.sh`` leaves
+----------------------------------
+- ``/autograder/student-runtime/``: a *copy* of the venv's ``numpy/`` and ``numpy.libs/`` and
+  nothing else (no lab, no pytest, no MuJoCo), owned by root, world-readable, writable by no
+  one else. It is the only thing beyond the standard library on the student's ``sys.path``.
+- ``/autograder/source/`` (the lab, its checks, ``hidden/``, the scripts) and
+  ``/autograder/venv/`` (the interpreter's site-packages, the lab's editable install): root
+  only (:func:`lab.grading.permissions.lock_away`: group and others lose every permission).
+  The venv's ``python3`` is a symbolic link to the system's interpreter, which stays
+  executable; its standard library (``/usr/lib/python3.X``) stays world-readable.
+
+What the bundle guarantees in Gradescope's container
+----------------------------------------------------
+Gradescope runs ``run_autograder`` as root in a Docker container with Docker's default
+capabilities, i.e. without ``CAP_SYS_ADMIN``. There:
+
+- **setuid** is always active: each worker runs under a uid of its own, which reads only what
+  is world-readable and writes only where everyone may. Because of the locks above, that
+  excludes the lab, every check, the hidden checks and the grader's site-packages, with or
+  without any other layer. The student's scratch folder lives in a root-owned 0711 folder.
+- **Landlock** is active where the host's kernel has it (Linux >= 5.13 with Landlock enabled;
+  Docker's default seccomp profile allows its system calls since moby#43199): the student may
+  then read only the standard library, the runtime and its scratch, write only its scratch,
+  execute nothing, open no TCP connection (ABI >= 4) and signal nothing outside the sandbox
+  (ABI >= 6). This also closes what file permissions cannot: ``/proc/<grader>/cmdline``,
+  ``/tmp``, world-readable leftovers anywhere on the disk.
+- **Namespaces are not** (they need ``CAP_SYS_ADMIN``): no private ``/tmp``, no PID namespace,
+  no network namespace. Leftover processes are still killed by uid (the grader is a child
+  subreaper and sweeps ``/proc``); writes outside the scratch are stopped by Landlock.
+- rlimits (CPU, memory, file size, processes), ``no_new_privs`` and the parent-death signal,
+  as everywhere.
+
+How it is verified, not assumed: before official grading (``--json``, as ``run_autograder``
+calls it) the grader starts one worker exactly like a student's and lets it try to read
+canaries (:mod:`lab.grading.probe`: a file of the lab, a check, every hidden check, the
+grader's site-packages and ``/proc`` entries and environment). If one is reached, the grader
+refuses (exit 2, naming what leaked and the missing layer) and ``run_autograder`` gives score 0
+with that message as the output. In particular, on a host without Landlock the grader's
+``/proc/<pid>/cmdline`` is readable and every submission is refused rather than graded on
+trust. :func:`prepare` runs the same probe when the image is built and prints its verdict.
 
 The root ``/autograder`` can be moved with the environment variable ``AUTOGRADER_ROOT``
 (the tests run a simulated Gradescope in a temporary folder that way).
@@ -22,16 +70,31 @@ The root ``/autograder`` can be moved with the environment variable ``AUTOGRADER
 
 from __future__ import annotations
 
+import argparse
 import io
+import os
 import re
+import shutil
+import stat
+import sys
 import tomllib
 import zipfile
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from lab.grading.probe import ProbeResult
 
 #: The lab's source tree: the folder holding ``lab/``, ``models/`` and ``pyproject.toml``.
 REPO = Path(__file__).resolve().parents[2]
 #: Packages the grading needs beyond the lab's own dependencies (from the ``dev`` extra).
 GRADING_EXTRAS = ("pytest",)
+#: The students' numpy-only runtime, a folder of the autograder's root.
+RUNTIME_DIR = "student-runtime"
+#: The trees of the runtime: numpy's package and, when the wheel has them, its libraries.
+RUNTIME_TREES = ("numpy", "numpy.libs")
+#: The text that starts the grader's refusal when the sandbox is not isolated.
+REFUSAL = "refusing official grading"
 
 _EPOCH = (1980, 1, 1, 0, 0, 0)  # fixed timestamps: the same source gives the same zip
 _SKIP_DIRS = {"__pycache__", ".pytest_cache", ".ipynb_checkpoints", ".mypy_cache",
@@ -39,11 +102,20 @@ _SKIP_DIRS = {"__pycache__", ".pytest_cache", ".ipynb_checkpoints", ".mypy_cache
 
 SETUP_SH = r"""#!/usr/bin/env bash
 # Gradescope runs this once, as root, when it builds the autograder image: a Python >= 3.11
-# with venv and pip (apt-get when missing), then the bundled lab in $ROOT/venv.
+# with venv and pip (apt-get when missing) and the bundled lab in $ROOT/venv; then the
+# students' numpy-only runtime, the lab and the checks locked away, and the isolation probe.
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="${AUTOGRADER_ROOT:-/autograder}"
 export DEBIAN_FRONTEND=noninteractive
+
+installed() {  # $ROOT/venv already imports this bundle's lab (and pytest): nothing to install
+  [ -x "$ROOT/venv/bin/python" ] && "$ROOT/venv/bin/python" -I -c '
+import os, sys
+import pytest, lab.grading.grader
+sys.exit(not os.path.samefile(os.path.dirname(lab.__file__), sys.argv[1]))
+' "$HERE/source/lab" >/dev/null 2>&1
+}
 
 new_enough() { "$1" -c 'import sys; sys.exit(sys.version_info < (3, 11))' 2>/dev/null; }
 find_python() {
@@ -55,57 +127,69 @@ find_python() {
   return 1
 }
 
-PY="$(find_python || true)"
-if [ -z "$PY" ]; then
-  apt-get update
-  apt-get install -y --no-install-recommends python3 python3-venv python3-pip \
-    || apt-get install -y --no-install-recommends python3.11 python3.11-venv
+install() {
   PY="$(find_python || true)"
   if [ -z "$PY" ]; then
-    apt-get install -y --no-install-recommends software-properties-common
-    add-apt-repository -y ppa:deadsnakes/ppa
     apt-get update
-    apt-get install -y --no-install-recommends python3.11 python3.11-venv
-    PY=python3.11
+    apt-get install -y --no-install-recommends python3 python3-venv python3-pip \
+      || apt-get install -y --no-install-recommends python3.11 python3.11-venv
+    PY="$(find_python || true)"
+    if [ -z "$PY" ]; then
+      apt-get install -y --no-install-recommends software-properties-common
+      add-apt-repository -y ppa:deadsnakes/ppa
+      apt-get update
+      apt-get install -y --no-install-recommends python3.11 python3.11-venv
+      PY=python3.11
+    fi
   fi
-fi
-# Debian and Ubuntu ship venv's pip (ensurepip) in a separate package
-if ! "$PY" -c 'import ensurepip, venv' >/dev/null 2>&1; then
-  apt-get update
-  apt-get install -y --no-install-recommends "$(basename "$PY")-venv" || \
-    apt-get install -y --no-install-recommends python3-venv
-fi
+  # Debian and Ubuntu ship venv's pip (ensurepip) in a separate package
+  if ! "$PY" -c 'import ensurepip, venv' >/dev/null 2>&1; then
+    apt-get update
+    apt-get install -y --no-install-recommends "$(basename "$PY")-venv" || \
+      apt-get install -y --no-install-recommends python3-venv
+  fi
+  "$PY" -m venv "$ROOT/venv"
+  "$ROOT/venv/bin/python" -m pip install --upgrade pip
+  "$ROOT/venv/bin/python" -m pip install -e "$HERE/source" @EXTRAS@
+}
 
-"$PY" -m venv "$ROOT/venv"
-"$ROOT/venv/bin/python" -m pip install --upgrade pip
-"$ROOT/venv/bin/python" -m pip install -e "$HERE/source" @EXTRAS@
-# the hidden checks: readable by the grader (root) only, not by the student's process
-if [ -d "$HERE/hidden" ]; then chmod -R go-rwx "$HERE/hidden"; fi
-"$ROOT/venv/bin/python" -c 'import lab.grading.grader' && echo "the lab is installed"
+if installed; then echo "the lab is already installed in $ROOT/venv"; else install; fi
+"$ROOT/venv/bin/python" -I -c 'import lab.grading.grader' && echo "the lab is installed"
+# The students' runtime ($ROOT/student-runtime: numpy only); $HERE (the lab, the hidden
+# checks) and $ROOT/venv made root-only; then the isolation probe, its verdict printed here.
+"$ROOT/venv/bin/python" -I -m lab.grading.gradescope prepare "$ROOT" --source "$HERE"
 """
 
 RUN_AUTOGRADER = r"""#!/usr/bin/env bash
 # Gradescope runs this for every submission (working directory /autograder; AUTOGRADER_ROOT
 # moves the root). It grades the first notebook, else the first .py, of submission/ and always
-# leaves a valid results/results.json, even when the grading itself fails.
+# leaves a valid results/results.json: score 0 with the reason when the grading fails or the
+# grader refuses because the sandbox is not isolated.
 ROOT="${AUTOGRADER_ROOT:-/autograder}"
 RESULTS="$ROOT/results/results.json"
 mkdir -p "$ROOT/results"
 rm -f "$RESULTS"
 if [ -x "$ROOT/venv/bin/python3" ]; then PATH="$ROOT/venv/bin:$PATH"; fi
 export PATH
+# the students' numpy-only runtime, built by setup.sh (without it the grader uses its own
+# numpy, and its isolation probe still decides whether it may grade)
+if [ -d "$ROOT/@RUNTIME@/numpy" ]; then
+  export LAB_STUDENT_RUNTIME="$ROOT/@RUNTIME@"
+else
+  echo "warning: no student runtime in $ROOT/@RUNTIME@ (did setup.sh run?)"
+fi
 
 fallback() {  # $1: what the student reads; a score of 0
   if ! RESULTS="$RESULTS" MESSAGE="$1" python3 -I -c '
 import json, os
 path, tmp = os.environ["RESULTS"], os.environ["RESULTS"] + ".tmp"
-data = {"score": 0.0, "output": os.environ["MESSAGE"], "tests": [],
+data = {"score": 0.0, "execution_time": 0.0, "output": os.environ["MESSAGE"], "tests": [],
         "visibility": "visible", "stdout_visibility": "hidden"}
 with open(tmp, "w", encoding="utf-8") as f:
     json.dump(data, f, indent=2)
 os.replace(tmp, path)
 ' 2>/dev/null; then
-    printf '{"score": 0.0, "output": "%s", "tests": [], %s}\n' \
+    printf '{"score": 0.0, "execution_time": 0.0, "output": "%s", "tests": [], %s}\n' \
       "The autograder failed before it could grade this submission; tell the course staff." \
       '"visibility": "visible", "stdout_visibility": "hidden"' > "$RESULTS"
   fi
@@ -128,10 +212,20 @@ ARGS=(@GRADE_ARGS@)
 if [ -d "$ROOT/source/hidden" ]; then ARGS+=(--hidden-dir "$ROOT/source/hidden"); fi
 cd "$ROOT" || exit 0
 LOG="$(mktemp)"
-python3 -I -m lab grade "$SUBMISSION" --json "$RESULTS" "${ARGS[@]}" 2>"$LOG"
+OUT="$(mktemp)"
+python3 -I -m lab grade "$SUBMISSION" --json "$RESULTS" "${ARGS[@]}" >"$OUT" 2>"$LOG"
 STATUS=$?
+cat "$OUT"
 cat "$LOG" >&2
-if [ "$STATUS" -gt 1 ] || ! python3 -I -c '
+if grep -q -h "@REFUSAL@" "$LOG" "$OUT"; then
+  # not isolated: no score rather than one that cannot be trusted, whatever the exit code
+  echo "the grader refused to grade (exit code $STATUS); writing a score of 0"
+  fallback "This submission was not graded: the autograder could not verify that your code \
+runs isolated from the grader, so it gives no score rather than one that cannot be trusted. \
+Please tell the course staff; your submission is kept and can be regraded.
+
+$(grep -h -m 5 -A 3 "@REFUSAL@" "$LOG" "$OUT" | cut -c 1-4000)"
+elif [ "$STATUS" -gt 1 ] || ! python3 -I -c '
 import json, sys
 data = json.load(open(sys.argv[1], encoding="utf-8"))
 assert isinstance(data, dict) and isinstance(data.get("score"), (int, float))
@@ -141,7 +235,7 @@ assert isinstance(data.get("tests", []), list)
   fallback "The autograder could not grade $(basename "$SUBMISSION"):
 $(tail -n 20 "$LOG")"
 fi
-rm -f "$LOG"
+rm -f "$LOG" "$OUT"
 exit 0
 """
 
@@ -208,7 +302,8 @@ def bundle_files(repo: Path = REPO, hidden_dir=None,
         grade_args += ["--exercise", str(n)]
     out: dict[str, Path | str] = {
         "setup.sh": SETUP_SH.replace("@EXTRAS@", extras),
-        "run_autograder": RUN_AUTOGRADER.replace("@GRADE_ARGS@", " ".join(grade_args)),
+        "run_autograder": RUN_AUTOGRADER.replace("@GRADE_ARGS@", " ".join(grade_args))
+        .replace("@RUNTIME@", RUNTIME_DIR).replace("@REFUSAL@", REFUSAL),
     }
     for folder in ("lab", "models"):
         for path, rel in _files(repo / folder):
@@ -249,3 +344,120 @@ def build(out="autograder.zip", hidden_dir=None, exercises=None, repo: Path = RE
     if out.is_dir():
         out = out / "autograder.zip"
     return write_bytes_atomic(buf.getvalue(), out)
+
+
+# ---------------------------------------------------------------------- the image (setup.sh)
+
+
+def build_runtime(dest) -> Path:
+    """Build the students' numpy-only runtime in ``dest`` (replacing what is there) and return
+    it: a copy of this interpreter's ``numpy/`` and ``numpy.libs/`` (:data:`RUNTIME_TREES`),
+    symbolic links resolved, folders 0755 and files 0644 (0755 when executable), nothing else.
+
+    A copy, not links: the venv it comes from is then locked away, and hard links would share
+    its files' modes. Built beside ``dest`` and swapped in, so a failure leaves no half runtime.
+    """
+    import numpy
+
+    numpy_dir = Path(numpy.__file__).resolve().parent
+    trees = [numpy_dir] + [p for p in (numpy_dir.parent / "numpy.libs",) if p.is_dir()]
+    dest = Path(dest)
+    new, old = dest.with_name(f".{dest.name}.new"), dest.with_name(f".{dest.name}.old")
+    for leftover in (new, old):
+        _remove(leftover)
+    new.mkdir(mode=0o755)
+    try:
+        for tree in trees:
+            shutil.copytree(tree, new / tree.name, symlinks=False)
+        _publish(new)
+        found = sorted(os.listdir(new))
+        if not set(found) <= set(RUNTIME_TREES) or "numpy" not in found:
+            raise RuntimeError(f"the student runtime would hold {found}, not just numpy")
+        if os.path.lexists(dest):
+            os.replace(dest, old)
+        os.replace(new, dest)
+    finally:
+        _remove(new)
+        _remove(old)
+    return dest
+
+
+def _publish(top: Path) -> None:
+    """Everyone may read ``top`` (and execute what was executable), only its owner write."""
+    for folder, _dirs, files in os.walk(top):
+        os.chmod(folder, 0o755)
+        for name in files:
+            path = os.path.join(folder, name)
+            mode = os.lstat(path).st_mode
+            os.chmod(path, 0o755 if mode & stat.S_IXUSR else 0o644)
+
+
+def _remove(path: Path) -> None:
+    if path.is_symlink() or path.is_file():
+        path.unlink()
+    elif path.is_dir():
+        shutil.rmtree(path)
+
+
+def prepare(root, source=None, probe: bool = True
+            ) -> tuple[Path, list[str], ProbeResult | None]:
+    """What ``setup.sh`` does once the lab is installed, in the autograder's ``root``:
+
+    1. :func:`build_runtime` in ``root/student-runtime``;
+    2. :func:`lab.grading.permissions.lock_away` of ``source`` (default ``root/source``: the
+       lab, its checks, the hidden checks) and of ``root/venv`` (a symbolic link is left alone);
+    3. with ``probe``, :func:`lab.grading.probe.run_probe` as ``run_autograder`` will run it
+       (``LAB_STUDENT_RUNTIME`` set, the bundle's hidden checks as canaries).
+
+    Returns (the runtime, the paths locked, the probe's :class:`ProbeResult` or None).
+    """
+    from lab.grading import permissions
+    from lab.grading.sandbox import RUNTIME_ENV
+
+    root = Path(root).resolve()
+    source = Path(source).resolve() if source is not None else root / "source"
+    runtime = build_runtime(root / RUNTIME_DIR)
+    locked = permissions.lock_away(source, root / "venv")
+    result = None
+    if probe:
+        from lab.grading.probe import run_probe
+
+        os.environ[RUNTIME_ENV] = str(runtime)
+        hidden = source / "hidden"
+        result = run_probe(hidden_dir=hidden if hidden.is_dir() else None)
+    return runtime, locked, result
+
+
+def _main(argv=None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m lab.grading.gradescope",
+        description="The Gradescope image's last step (setup.sh calls it, as root): build the "
+        "students' numpy-only runtime, lock the lab, the checks and the venv away from the "
+        "sandbox's uid, and print the isolation probe's verdict.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("prepare", help="build the runtime, lock away, probe")
+    p.add_argument("root", help="the autograder's root (/autograder on Gradescope)")
+    p.add_argument("--source", help="the unzipped bundle (default ROOT/source)")
+    p.add_argument("--no-probe", action="store_true", help="skip the isolation probe")
+    args = parser.parse_args(argv)
+    runtime, locked, result = prepare(args.root, args.source, probe=not args.no_probe)
+    count = sum(len(files) for _, _, files in os.walk(runtime))
+    print(f"student runtime: {runtime} ({count} files: {', '.join(sorted(os.listdir(runtime)))})")
+    for path in locked:
+        print(f"locked away (owner only): {path}")
+    venv = runtime.parent / "venv"
+    if venv.is_symlink():
+        print(f"warning: {venv} is a symbolic link and was not locked away")
+    if result is None:
+        return 0
+    print(f"isolation: {result.summary()}")
+    if result.error:
+        return 1  # the sandbox cannot even start: no submission could be graded
+    if not result.isolated:
+        print(f"WARNING: every submission will get a score of 0 with this message until it is "
+              f"fixed: {result.refusal()}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(_main())

@@ -150,6 +150,10 @@ class ProbeResult:
 
     def refusal(self) -> str:
         """Why official grading refuses, naming what leaked and which layers are missing."""
+        if self.error:
+            return (f"refusing official grading: the sandbox could not be verified here: "
+                    f"{self.error}. `python -m lab grade --check-isolation` runs the probe "
+                    f"alone.")
         missing = ", ".join(self.missing()) or "none of the layers"
         return (f"refusing official grading: the sandbox is not isolated here. {self.summary()}."
                 f" Missing: {missing}. Grade as root, on a kernel with Landlock, or set "

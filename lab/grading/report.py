@@ -5,6 +5,12 @@ data). Files are written with :func:`write_json_atomic` / :func:`write_text_atom
 file in the target's directory, fsync, ``os.replace``, so a reader (Gradescope, a spreadsheet)
 sees either the old file or the whole new one, never half of it.
 
+Every text that a student could have shaped (file names, dropped statements, exception text,
+feedback) passes through :func:`safe_text` (or :func:`safe_name`) before it reaches a terminal,
+a CSV or a results.json: control characters become visible escapes and the length is capped, so
+a submission can neither drive the terminal (``ESC[8m`` hiding the total) nor forge a line of
+the class summary or the gradebook.
+
 numpy is imported only by :func:`format_value`, and only for arrays, so the command line stays
 light.
 """
@@ -16,8 +22,10 @@ import io
 import json
 import math
 import os
+import re
 import statistics
 import tempfile
+import unicodedata
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -33,6 +41,78 @@ VISIBLE = "visible"
 DIGITS = 5
 #: Arrays larger than this are summarised by their shape and extreme values.
 MAX_ELEMENTS = 64
+
+#: At most this many characters of one line of student-derived text (a name, a dropped
+#: statement, a note) are shown; at most ``BLOCK_CHARS`` characters and ``BLOCK_LINES`` lines of
+#: a block (a check's feedback, an error).
+LINE_CHARS = 160
+BLOCK_CHARS = 8000
+BLOCK_LINES = 120
+#: At most this many dropped statements are listed (then their count).
+MAX_DROPPED_SHOWN = 40
+
+
+# ---------------------------------------------------------------------------- student text
+
+# Characters that are not printable ASCII: each is looked at (most are letters, kept).
+_NOT_ASCII = re.compile(r"[^\x20-\x7e]")
+_NOT_ASCII_OR_NEWLINE = re.compile(r"[^\x20-\x7e\n]")
+# Controls (C0, DEL, C1), format characters (bidi overrides, zero-width), lone surrogates (the
+# bytes of a file name that is not UTF-8) and the line/paragraph separators.
+_UNSAFE_CATEGORIES = frozenset({"Cc", "Cf", "Cs", "Zl", "Zp"})
+_NAMED = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}
+
+
+def _escape(match: re.Match) -> str:
+    ch = match.group()
+    code = ord(ch)
+    if unicodedata.category(ch) not in _UNSAFE_CATEGORIES:
+        return ch
+    if ch in _NAMED:
+        return _NAMED[ch]
+    if 0xDC80 <= code <= 0xDCFF:  # a byte that is not UTF-8, as os.fsdecode keeps it
+        return f"\\x{code - 0xDC00:02x}"
+    if code < 0x100:
+        return f"\\x{code:02x}"
+    return f"\\u{code:04x}" if code < 0x10000 else f"\\U{code:08x}"
+
+
+def safe_text(text, limit: int = LINE_CHARS, *, lines: bool = False) -> str:
+    """Student-derived ``text`` made safe to show in a terminal, a CSV or a results.json.
+
+    Control and format characters (``ESC``, ``\\r``, BEL, DEL, C1 controls, bidi overrides,
+    U+2028 …) and lone surrogates become visible escapes (``\\x1b``, ``\\r``, ``\\u202e``; a
+    non-UTF-8 byte of a file name ``\\xc8``). ``lines=False`` (a name, a note, a dropped
+    statement): one line, ``\\n`` escaped too. ``lines=True`` (feedback, an error): ``\\n``
+    kept, at most :data:`BLOCK_LINES` lines. At most ``limit`` characters, ``…`` marking a cut.
+    """
+    text = str(text)
+    if lines:
+        text = text.replace("\r\n", "\n")
+        parts = text[: limit + 1].split("\n")
+        if len(parts) > BLOCK_LINES:
+            parts = [*parts[:BLOCK_LINES], "…"]
+        cut, text = len(text) > limit, "\n".join(parts)
+        text = _NOT_ASCII_OR_NEWLINE.sub(_escape, text)
+    else:
+        cut = len(text) > limit
+        text = _NOT_ASCII.sub(_escape, text[: limit + 1])
+    if cut or len(text) > limit:
+        text = text[: limit - 1] + "…"
+    return text
+
+
+def safe_name(path) -> str:
+    """A (student-chosen) file name as :func:`safe_text`: the bytes of a name that is not UTF-8
+    as ``\\xNN`` escapes (``b'\\xff.py'`` shows as ``\\xff.py``), one line, capped.
+    ``path``: a path (its last part is shown) or a name, as str, bytes or ``os.PathLike``."""
+    name = os.path.basename(os.fspath(path))
+    if isinstance(name, str):
+        try:
+            name = os.fsencode(name)  # back to the bytes on disk
+        except UnicodeEncodeError:  # not a name that came from the file system
+            return safe_text(name)
+    return safe_text(name.decode("utf-8", "backslashreplace"))
 
 
 # ---------------------------------------------------------------------------- files
@@ -78,9 +158,16 @@ def write_text_atomic(text: str, path) -> Path:
 
 
 def write_json_atomic(data, path) -> Path:
-    """Write ``data`` as JSON (indented, UTF-8, no NaN) to ``path`` atomically."""
-    return write_text_atomic(json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False)
-                             + "\n", path)
+    """Write ``data`` as JSON (indented, UTF-8, no NaN) to ``path`` atomically.
+
+    Text that UTF-8 cannot hold (a lone surrogate: a byte of a non-UTF-8 file name) is written
+    as a JSON ``\\u`` escape instead of failing."""
+    text = json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+    try:
+        raw = text.encode("utf-8")
+    except UnicodeEncodeError:
+        raw = (json.dumps(data, indent=2, allow_nan=False) + "\n").encode("ascii")
+    return write_bytes_atomic(raw, path)
 
 
 # ---------------------------------------------------------------------------- numbers
@@ -181,20 +268,40 @@ def _indent(text: str, prefix: str) -> str:
     return "\n".join(prefix + line if line else line for line in text.splitlines())
 
 
+def _dropped_lines(result: GradeResult) -> list[str]:
+    """The dropped statements, one safe line each, at most :data:`MAX_DROPPED_SHOWN`."""
+    if not result.dropped:
+        return []
+    shown = [f"  {safe_text(s)}" for s in result.dropped[:MAX_DROPPED_SHOWN]]
+    more = len(result.dropped) - len(shown)
+    if more:
+        shown.append(f"  (and {more} more)")
+    return ["", "Not run by the grader (only imports, definitions and constants are kept):",
+            *shown]
+
+
+def _error_lines(result: GradeResult) -> list[str]:
+    if not result.error:
+        return []
+    error = safe_text(result.error, BLOCK_CHARS, lines=True)
+    return ["", _indent(f"Grading did not finish: {error}", "  ")]
+
+
 def format_report(result: GradeResult) -> str:
     """The terminal report of one submission, exercise by exercise.
 
     Each check: ✓ or ✗, its name, score/points and, when it lost points, the feedback indented
     below. A hidden check shows its score only (its details appear on Gradescope once the
-    grades are published). Then the statements the grader dropped, then the total.
+    grades are published). Then the statements the grader dropped, then the total. Every
+    student-derived text in it has been through :func:`safe_text`.
     """
-    out = [f"Grading {result.submission.name}"]
-    if result.error:
-        out += ["", _indent(f"Grading did not finish: {result.error}", "  ")]
+    out = [f"Grading {safe_name(result.submission)}", *_isolation_lines(result),
+           *_error_lines(result)]
     by_exercise: dict[int, list[CheckResult]] = {}
     for check in result.checks:
         by_exercise.setdefault(check.exercise, []).append(check)
-    width = max((len(c.name) + 9 * c.hidden for c in result.checks), default=0)
+    names = {id(c): safe_text(c.name) + (" (hidden)" if c.hidden else "") for c in result.checks}
+    width = max(map(len, names.values()), default=0)
     for ex in sorted(by_exercise):
         checks = by_exercise[ex]
         got = sum(c.score for c in checks)
@@ -202,33 +309,38 @@ def format_report(result: GradeResult) -> str:
         out += ["", f"Exercise {ex}  ({format_points(got)}/{format_points(top)})"]
         for c in checks:
             mark = "✓" if c.passed else "✗"
-            name = c.name + (" (hidden)" if c.hidden else "")
-            out.append(f"  {mark} {name.ljust(width)}  {format_points(c.score):>5}"
+            out.append(f"  {mark} {names[id(c)].ljust(width)}  {format_points(c.score):>5}"
                        f"/{format_points(c.points)}")
             if c.hidden:
                 if not c.passed:
                     out.append("      (a hidden check: its details are shown once the grades "
                                "are published)")
             elif not c.passed and c.output:
-                out.append(_indent(c.output, "      "))
-    if result.dropped:
-        out += ["", "Not run by the grader (only imports, definitions and constants are kept):"]
-        out += [_indent(s, "  ") for s in result.dropped]
+                out.append(_indent(safe_text(c.output, BLOCK_CHARS, lines=True), "      "))
+    out += _dropped_lines(result)
     out += ["", f"Total: {format_points(result.score)}/{format_points(result.max_score)}"
             + ("  — full marks" if result.full_marks else "")]
     return "\n".join(out)
 
 
+def _isolation_lines(result: GradeResult) -> list[str]:
+    """The sandbox probe's verdict in one line (none when no probe was made)."""
+    probe = getattr(result, "isolation", None)
+    if probe is None:
+        return []
+    if probe.isolated:
+        return [f"Sandbox: {probe.summary()}"]
+    return [f"WARNING: this run is not isolated, so it is not an official grade: "
+            f"{probe.summary()}"]
+
+
 def submission_summary(result: GradeResult) -> str:
-    """Gradescope's top-level ``output``: the file, the total, dropped statements, any error."""
-    lines = [f"Graded file: {result.submission.name}",
+    """Gradescope's top-level ``output``: the file, the total, the sandbox's verdict, dropped
+    statements, any error."""
+    lines = [f"Graded file: {safe_name(result.submission)}",
              f"Score: {format_points(result.score)}/{format_points(result.max_score)}"]
-    if result.error:
-        lines += ["", f"Grading did not finish: {result.error}"]
-    if result.dropped:
-        lines += ["", "Not run by the grader (only imports, definitions and constants are kept):"]
-        lines += ["  " + s.replace("\n", "\n  ") for s in result.dropped]
-    return "\n".join(lines)
+    return "\n".join(lines + _isolation_lines(result) + _error_lines(result)
+                     + _dropped_lines(result))
 
 
 def gradescope_results(result: GradeResult) -> dict:
@@ -238,17 +350,19 @@ def gradescope_results(result: GradeResult) -> dict:
     ``score``, ``execution_time`` (s), ``output``, ``visibility``, ``stdout_visibility`` and
     ``tests``, each test with ``name``, ``score``, ``max_score``, ``status`` ("passed" /
     "failed"), ``output`` and ``visibility`` ("visible", or "after_published" for a hidden
-    check).
+    check); ``extra_data.isolation``: the sandbox probe's result (the measures that were
+    active), when one was made.
     """
     tests = [{
-        "name": f"Exercise {c.exercise}: {c.name}",
+        "name": f"Exercise {c.exercise}: {safe_text(c.name)}",
         "score": round(c.score, 4),
         "max_score": round(c.points, 4),
         "status": c.status,
-        "output": c.output if not c.passed else (c.output or "Passed."),
+        "output": safe_text(c.output if not c.passed else (c.output or "Passed."), BLOCK_CHARS,
+                            lines=True),
         "visibility": c.visibility,
     } for c in result.checks]
-    return {
+    data = {
         "score": round(result.score, 4),
         "execution_time": round(result.execution_time, 3),
         "output": submission_summary(result),
@@ -256,6 +370,10 @@ def gradescope_results(result: GradeResult) -> dict:
         "visibility": VISIBLE,
         "stdout_visibility": "hidden",
     }
+    probe = getattr(result, "isolation", None)
+    if probe is not None:
+        data["extra_data"] = {"isolation": probe.to_json()}
+    return data
 
 
 _VISIBILITIES = ("hidden", "after_due_date", "after_published", "visible")
@@ -316,7 +434,8 @@ def validate_gradescope(data) -> None:
 
 def student_name(path: Path, paths: Sequence[Path]) -> str:
     """The student's name in the gradebook: the file's stem, or its name when two files of
-    ``paths`` share the stem (``alice.ipynb`` and ``alice.py``)."""
+    ``paths`` share the stem (``alice.ipynb`` and ``alice.py``). As on disk (for the name of
+    the student's results file); shown through :func:`safe_name`."""
     same = sum(1 for p in paths if p.stem == path.stem)
     return path.stem if same == 1 else path.name
 
@@ -334,7 +453,8 @@ def status_of(result: GradeResult) -> str:
 def notes_of(result: GradeResult) -> str:
     notes = []
     if result.error:
-        notes.append(result.error.splitlines()[0] if result.error.strip() else "error")
+        first = result.error.strip().splitlines()[0] if result.error.strip() else "error"
+        notes.append(safe_text(first))
     failed = [c.name for c in result.checks if not c.passed]
     if failed and not result.error:
         notes.append(f"{len(failed)} check(s) lost points")
@@ -345,7 +465,7 @@ def notes_of(result: GradeResult) -> str:
 
 def gradebook_csv(results: Sequence[GradeResult]) -> str:
     """The class's gradebook as CSV: student, total, max, one column per exercise, status,
-    notes; one row per submission, in the order given."""
+    notes; one row per submission, in the order given (names and notes one safe line each)."""
     paths = [r.submission for r in results]
     exercises = exercises_of(results)
     buf = io.StringIO()
@@ -354,7 +474,7 @@ def gradebook_csv(results: Sequence[GradeResult]) -> str:
     max_score = max((r.max_score for r in results), default=0.0)
     for r in results:
         per = {n: sum(c.score for c in r.checks if c.exercise == n) for n in exercises}
-        w.writerow([student_name(r.submission, paths), format_points(r.score),
+        w.writerow([safe_name(student_name(r.submission, paths)), format_points(r.score),
                     format_points(r.max_score if r.checks else max_score),
                     *(format_points(per[n]) for n in exercises), status_of(r), notes_of(r)])
     return buf.getvalue()
@@ -363,7 +483,7 @@ def gradebook_csv(results: Sequence[GradeResult]) -> str:
 def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: int) -> str:
     """One line per student and the class statistics."""
     paths = [r.submission for r in results]
-    names = [student_name(r.submission, paths) for r in results]
+    names = [safe_name(student_name(r.submission, paths)) for r in results]
     width = max((len(n) for n in names), default=7)
     lines = []
     for name, r in zip(names, results, strict=True):
@@ -382,4 +502,5 @@ def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: i
     errors = len(results) - len(graded)
     if errors:
         head += f", {errors} could not be graded"
-    return "\n".join([head + ".", *lines])
+    sandbox = _isolation_lines(results[0]) if results else []
+    return "\n".join([head + ".", *sandbox, *lines])

@@ -24,17 +24,38 @@ included; line numbers are 1-based within the cell (within the file for a ``.py`
 This is hygiene and feedback, **not a security boundary**: decorators, default argument values
 and class bodies still run when the kept code is imported. Untrusted code is only ever run by
 :mod:`lab.grading.sandbox`, in an isolated worker process.
+
+It runs in the trusted process, on any file, so everything it does is bounded: the file is
+opened without following a symbolic link and read up to :data:`MAX_BYTES`, the code cells may
+hold at most :data:`MAX_CODE_CHARS` characters (a ``ValueError`` for the file beyond either); a
+notebook whose JSON is nested too deeply for the decoder, or a ``.py`` that Python cannot parse
+because it is nested too deeply, is a ``ValueError``; such a notebook cell is a dropped cell
+(the other cells are graded), and a kept statement
+nested more than :data:`MAX_DEPTH` levels (or that cannot be re-emitted, such as a
+40 000-digit constant) is a dropped statement, each with its reason.
 """
 
 from __future__ import annotations
 
 import ast
+import errno
 import json
+import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Submission", "load_submission"]
+__all__ = ["MAX_BYTES", "MAX_CODE_CHARS", "MAX_DEPTH", "Submission", "load_submission"]
+
+#: The largest submission file read (a notebook's outputs included).
+MAX_BYTES = 4 * 1024 * 1024
+#: The most characters of code (all code cells together) parsed; an exercise notebook's answers
+#: are a few thousand. Parsing costs about 500 bytes of memory per character in the worst case.
+MAX_CODE_CHARS = 256 * 1024
+#: The deepest kept statement (levels of its syntax tree): re-emitting it with ``ast.unparse``
+#: takes up to six Python frames per level, and must stay far from the recursion limit.
+MAX_DEPTH = 100
 
 _SNIPPET = 60  # characters of a dropped statement quoted in the feedback
 
@@ -81,32 +102,28 @@ class Submission:
 def load_submission(path: str | Path) -> Submission:
     """Extract the functions of a ``.ipynb`` notebook or a ``.py`` file (see the module doc).
 
-    Raises ``ValueError`` for a missing file, a directory, a file that is neither a notebook nor
-    a ``.py`` (naming the suffix), or a notebook that is not valid notebook JSON.
+    Raises ``ValueError`` for a missing file, a directory, a symbolic link, a file that is
+    neither a notebook nor a ``.py`` (naming the suffix), a file larger than :data:`MAX_BYTES`
+    or with more than :data:`MAX_CODE_CHARS` characters of code, or a notebook that is not
+    valid notebook JSON.
     """
     path = Path(path)
-    if not path.exists():
-        raise ValueError(f"no such submission: {path}")
-    if not path.is_file():
-        raise ValueError(f"the submission is not a file: {path}")
     suffix = path.suffix.lower()
-    if suffix not in (".ipynb", ".py"):
-        shown = repr(path.suffix) if path.suffix else "no suffix"
-        raise ValueError(
-            f"cannot grade {path.name}: a submission is a .ipynb notebook or a .py file, "
-            f"not {shown}"
-        )
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"{path.name} is not UTF-8 text: {exc}") from None
-
+    text = _read(path, suffix)
     units = _notebook_cells(path, text) if suffix == ".ipynb" else [(None, text)]
+    code_chars = sum(len(code) for _, code in units)
+    if code_chars > MAX_CODE_CHARS:
+        raise ValueError(f"{path.name} holds {code_chars} characters of code; the grader parses "
+                         f"at most {MAX_CODE_CHARS}")
     future: list[ast.stmt] = []
     kept: list[ast.stmt] = []
     dropped: list[str] = []
     for cell, code in units:
-        for node in _parse_unit(cell, code, dropped):
+        try:
+            nodes = _parse_unit(cell, code, dropped)
+        except _Unparsable as exc:
+            raise ValueError(f"{path.name} cannot be graded: {exc.reason}") from None
+        for node in nodes:
             if isinstance(node, ast.ImportFrom) and node.module == "__future__":
                 future.append(node)
             else:
@@ -116,6 +133,7 @@ def load_submission(path: str | Path) -> Submission:
     for node in kept:
         if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef) and node.name not in functions:
             functions.append(node.name)
+    # every kept node was re-emitted alone (_parse_unit): this cannot recurse deeper
     source = ast.unparse(ast.Module(body=_dedupe_future(future) + kept, type_ignores=[]))
     if source:
         source += "\n"
@@ -124,11 +142,60 @@ def load_submission(path: str | Path) -> Submission:
     )
 
 
+def _read(path: Path, suffix: str) -> str:
+    """The file's text: a regular file (a symbolic link is not followed), at most
+    :data:`MAX_BYTES`, UTF-8."""
+    try:
+        info = os.lstat(path)
+    except FileNotFoundError:
+        raise ValueError(f"no such submission: {path}") from None
+    except OSError as exc:
+        raise ValueError(f"cannot read the submission {path}: {exc.strerror}") from None
+    link = ValueError(f"the submission {path} is a symbolic link; the grader reads only the "
+                      f"file itself, not a link")
+    if stat.S_ISLNK(info.st_mode):
+        raise link
+    if not stat.S_ISREG(info.st_mode):
+        raise ValueError(f"the submission is not a file: {path}")
+    if suffix not in (".ipynb", ".py"):
+        shown = repr(path.suffix) if path.suffix else "no suffix"
+        raise ValueError(
+            f"cannot grade {path.name}: a submission is a .ipynb notebook or a .py file, "
+            f"not {shown}"
+        )
+    try:  # O_NOFOLLOW, O_NONBLOCK: a link or a FIFO swapped in after the lstat is not opened
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC)
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            raise link from None
+        raise ValueError(f"cannot read the submission {path}: {exc.strerror}") from None
+    with os.fdopen(fd, "rb") as f:
+        info = os.fstat(f.fileno())
+        if not stat.S_ISREG(info.st_mode):
+            raise ValueError(f"the submission is not a file: {path}")
+        data = f.read(MAX_BYTES + 1) if info.st_size <= MAX_BYTES else b""
+        size = max(len(data), info.st_size)  # a file that grows while read is caught too
+    if size > MAX_BYTES:
+        hint = " (clear the notebook's outputs and save it again)" if suffix == ".ipynb" else ""
+        raise ValueError(f"{path.name} is {size} bytes; the grader reads submissions of at most "
+                         f"{MAX_BYTES} bytes (4 MB){hint}")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path.name} is not UTF-8 text: {exc}") from None
+
+
 def _notebook_cells(path: Path, text: str) -> list[tuple[int, str]]:
     """The code cells of a notebook as (1-based position among all cells, source)."""
     try:
         nb = json.loads(text)
-    except json.JSONDecodeError as exc:
+    except RecursionError:
+        raise ValueError(f"{path.name} is not a notebook the grader can read: its JSON is "
+                         f"nested too deeply") from None
+    except MemoryError:
+        raise ValueError(f"{path.name} is not a notebook the grader can read: its JSON needs "
+                         f"too much memory") from None
+    except ValueError as exc:  # JSONDecodeError, and a number with too many digits
         raise ValueError(f"{path.name} is not a notebook (invalid JSON: {exc})") from None
     cells = nb.get("cells") if isinstance(nb, dict) else None
     if not isinstance(cells, list):
@@ -159,6 +226,79 @@ def _snippet(text: str) -> str:
     return first if len(first) <= _SNIPPET else first[: _SNIPPET - 1] + "…"
 
 
+_LINE_BREAK = re.compile(r"\r\n?|\n")  # Python's, not str.splitlines' (form feeds, U+2028 …)
+
+
+def _first_line(lines: list[str], node: ast.stmt) -> str:
+    """The first line of ``node``'s source; ``lines``: the parsed code split at Python's line
+    breaks, once (``ast.get_source_segment`` splits the whole code again on every call:
+    quadratic for a cell of many statements)."""
+    if not 0 < node.lineno <= len(lines):
+        return ""
+    raw = lines[node.lineno - 1].encode("utf-8")  # col_offset counts UTF-8 bytes
+    end = node.end_col_offset if node.end_lineno == node.lineno else None
+    return raw[node.col_offset:end].decode("utf-8", "replace")
+
+
+class _Unparsable(Exception):
+    """A cell Python cannot parse: ``reason`` says why; ``syntax`` when it is a syntax error
+    (which blanking magics may cure)."""
+
+    def __init__(self, reason: str, syntax: bool):
+        super().__init__(reason)
+        self.reason, self.syntax = reason, syntax
+
+
+def _parse(code: str) -> ast.Module:
+    """``ast.parse``, every failure as :class:`_Unparsable`: the parser's recursion and stack
+    limits (``RecursionError``, ``MemoryError``) included."""
+    try:
+        return ast.parse(code)
+    except SyntaxError as exc:
+        msg = exc.msg or "invalid syntax"
+        at = f" at line {exc.lineno}" if exc.lineno else ""
+        raise _Unparsable(f"{type(exc).__name__}: {msg}{at}", syntax=True) from None
+    except (RecursionError, MemoryError):
+        raise _Unparsable("nested too deeply for Python's parser", syntax=False) from None
+    except ValueError as exc:  # a null byte, in some Python versions
+        raise _Unparsable(f"cannot be parsed: {exc}", syntax=False) from None
+
+
+def _depth_over(node: ast.AST, limit: int) -> bool:
+    """Whether ``node``'s syntax tree is more than ``limit`` levels deep (without recursing)."""
+    stack = [(node, 1)]
+    while stack:
+        n, depth = stack.pop()
+        if depth > limit:
+            return True
+        stack.extend((child, depth + 1) for child in ast.iter_child_nodes(n))
+    return False
+
+
+def _unemittable(node: ast.stmt) -> str | None:
+    """Why the kept ``node`` cannot be re-emitted as source, or None."""
+    if _depth_over(node, MAX_DEPTH):
+        return f"nested more than {MAX_DEPTH} levels deep, the grader's limit"
+    try:
+        ast.unparse(node)
+    except (RecursionError, MemoryError):  # pragma: no cover - the depth limit comes first
+        return "nested too deeply for the grader"
+    except ValueError:  # an integer beyond sys.get_int_max_str_digits()
+        return "a number too long for the grader to write out"
+    return None
+
+
+def _skip(cell: int | None, exc: _Unparsable, dropped: list[str]) -> list[ast.stmt]:
+    """Record a cell that does not parse as dropped; nothing of it is kept. A whole .py that
+    the grader cannot parse for its own limits (not a syntax error) is the file's error: the
+    :class:`_Unparsable` goes on to :func:`load_submission`."""
+    if cell is None and not exc.syntax:
+        raise exc
+    head = f"{_where(cell, None)}: " if cell is not None else ""
+    dropped.append(f"{head}{exc.reason} ({'cell' if cell is not None else 'file'} skipped)")
+    return []
+
+
 def _parse_unit(cell: int | None, code: str, dropped: list[str]) -> list[ast.stmt]:
     """Parse one cell (or a whole .py); return its kept top-level nodes, record the rest."""
     lines = code.splitlines()
@@ -174,8 +314,10 @@ def _parse_unit(cell: int | None, code: str, dropped: list[str]) -> list[ast.stm
         code = "\n".join(lines)
 
     try:
-        tree = ast.parse(code)
-    except SyntaxError:
+        tree = _parse(code)
+    except _Unparsable as first:
+        if not first.syntax:
+            return _skip(cell, first, dropped)
         # Only now look for magics: a line starting with % or ! cannot start a Python statement,
         # so a cell that parses has none outside string literals. Blank them (keeping line
         # numbers) and try again.
@@ -193,24 +335,23 @@ def _parse_unit(cell: int | None, code: str, dropped: list[str]) -> list[ast.stm
                 blanked.append("")
             else:
                 blanked.append(line)
-        try:
-            tree = ast.parse("\n".join(blanked))
-        except SyntaxError as exc:
-            msg = exc.msg or "invalid syntax"
-            at = f" at line {exc.lineno}" if exc.lineno else ""
-            head = f"{_where(cell, None)}: " if cell is not None else ""
-            dropped.append(f"{head}SyntaxError: {msg}{at} ({unit} skipped)")
-            return []
         code = "\n".join(blanked)
+        try:
+            tree = _parse(code)
+        except _Unparsable as exc:
+            return _skip(cell, exc, dropped)
 
     kept = []
+    lines = _LINE_BREAK.split(code)
     for node in tree.body:
         reason = _drop_reason(node)
         if reason is None:
+            reason = _unemittable(node)
+        if reason is None:
             kept.append(node)
         elif reason:  # "" means a silent no-op
-            segment = ast.get_source_segment(code, node) or ast.unparse(node)
-            dropped.append(f"{_where(cell, node.lineno)}: {_snippet(segment)} ({reason})")
+            text = _snippet(_first_line(lines, node))
+            dropped.append(f"{_where(cell, node.lineno)}: {text} ({reason})")
     return kept
 
 

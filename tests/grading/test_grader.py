@@ -396,13 +396,13 @@ def test_the_gradescope_dict_follows_the_schema(partial):
 
 
 def test_results_json_is_written_once_atomically(checks, tmp_path, monkeypatch, capsys):
-    """A results.json already at the target is replaced in one os.replace, after grading; the
-    submission's own attempts to write results.json (its cwd, the target) change nothing."""
+    """A results.json already at the target is removed, and the new one written in one
+    os.replace, after grading; the submission's own attempts to write results.json (its cwd,
+    the target) change nothing."""
     out = tmp_path / "out"
     out.mkdir()
     target = out / "results.json"
-    target.write_text('{"score": 999}')
-    before = os.stat(target).st_ino
+    target.write_text('{"score": 999}')  # an earlier run's: removed before grading
     sub = submission(tmp_path, GOOD + f"""
 def forge():
     for path in ("results.json", {str(target)!r}):
@@ -436,7 +436,6 @@ def forge():
     data = json.loads(target.read_text())
     validate_gradescope(data)
     assert data["score"] == 0 and data["tests"][0]["output"].endswith("the forger gets nothing")
-    assert os.stat(target).st_ino != before  # replaced, not rewritten in place
     assert sorted(p.name for p in out.iterdir()) == ["results.json"]  # no temporary left
     assert "Total: 0/1" in capsys.readouterr().out
 

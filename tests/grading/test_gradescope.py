@@ -1,13 +1,15 @@
 """The Gradescope bundle, run in a simulated /autograder (AUTOGRADER_ROOT in a temporary folder).
 
-setup.sh is only checked for syntax (its pip install needs the network); run_autograder runs for
-real, with ``python3`` on PATH being this interpreter, which has the lab installed.
+Here setup.sh is only checked for syntax and run_autograder runs with ``python3`` on PATH being
+this interpreter, which has the lab installed. ``test_gradescope_deployments.py`` runs both
+scripts for real, as root, as root without CAP_SYS_ADMIN and as a normal user, and attacks them.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import shlex
 import shutil
 import stat
 import subprocess
@@ -20,7 +22,8 @@ import pytest
 
 from lab.__main__ import main
 from lab.grading.grader import grade
-from lab.grading.gradescope import build
+from lab.grading.gradescope import REFUSAL, RUNTIME_TREES, build, build_runtime
+from lab.grading.probe import ProbeResult
 from lab.grading.report import validate_gradescope
 
 SOLUTION = Path(__file__).resolve().parent / "solutions" / "solution.py"
@@ -77,17 +80,22 @@ def run_autograder(root: Path, tmp_path: Path, python: str = sys.executable) -> 
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     data = json.loads((root / "results" / "results.json").read_text())
-    validate_gradescope_fallback(data)
+    validate_gradescope(data)  # every results.json the bundle leaves, a grade or a fallback
+    assert data["visibility"] == "visible" and data["stdout_visibility"] == "hidden"
     return data
 
 
-def validate_gradescope_fallback(data: dict) -> None:
-    """Every results.json the bundle leaves, a grade or a fallback, is valid for Gradescope."""
-    assert isinstance(data["score"], (int, float)) and data["score"] >= 0
-    assert isinstance(data["output"], str) and isinstance(data["tests"], list)
-    assert data["visibility"] == "visible" and data["stdout_visibility"] == "hidden"
-    if data["tests"]:
-        validate_gradescope(data)
+def fake_python(tmp_path: Path, name: str, when_grading: str) -> str:
+    """A ``python3`` that runs the shell code ``when_grading`` instead of ``python3 -m lab``
+    (its arguments in "$@") and is this interpreter otherwise."""
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(f"""\
+        #!/bin/bash
+        case "$*" in *"-m lab"*) {when_grading};; esac
+        exec "{sys.executable}" "$@"
+    """))
+    path.chmod(0o755)
+    return str(path)
 
 
 def test_the_zip_holds_the_scripts_and_the_lab(bundle):
@@ -111,6 +119,7 @@ def test_the_scripts_are_valid_bash(autograder):
     setup = (autograder / "source" / "setup.sh").read_text()
     assert 'pip install -e "$HERE/source"' in setup and "'pytest>=8'" in setup
     assert "AUTOGRADER_ROOT" in setup
+    assert '-m lab.grading.gradescope prepare "$ROOT" --source "$HERE"' in setup
 
 
 def test_the_bundle_is_reproducible(bundle, tmp_path):
@@ -165,15 +174,76 @@ def test_run_autograder_always_leaves_a_valid_results_json(autograder, tmp_path)
     data = run_autograder(autograder, tmp_path)
     assert data["score"] == 0 and "could not grade broken.ipynb" in data["output"]
 
-    crashing = tmp_path / "crashing-python"  # the grading crashes: python3 -m lab dies
-    crashing.write_text(textwrap.dedent(f"""\
-        #!/bin/sh
-        case "$*" in *"-m lab"*) echo "Segmentation fault" >&2; exit 139;; esac
-        exec "{sys.executable}" "$@"
-    """))
-    crashing.chmod(0o755)
-    data = run_autograder(autograder, tmp_path, python=str(crashing))
+    crashing = fake_python(tmp_path, "crashing", 'echo "Segmentation fault" >&2; exit 139')
+    data = run_autograder(autograder, tmp_path, python=crashing)
     assert data["score"] == 0 and "Segmentation fault" in data["output"]
+
+
+REFUSAL_TEXT = ("refusing official grading: the sandbox is not isolated here. NOT isolated: "
+                "the student's code could reach the grader's /proc cmdline (/proc/1/cmdline). "
+                "Missing: Landlock (needs Linux >= 5.13 with Landlock enabled)")
+
+
+def test_run_autograder_knows_the_probes_refusal():
+    """Oracle: the probe's own wording. run_autograder recognizes a refusal by REFUSAL."""
+    refusal = ProbeResult(("rlimits",), ("the grader's /proc cmdline (/proc/1/cmdline)",),
+                          1).refusal()
+    assert refusal.startswith(REFUSAL) and REFUSAL_TEXT.startswith(REFUSAL)
+
+
+@pytest.mark.parametrize(("status", "stream"), [(2, ">&2"), (0, ""), (1, ">&2")])
+def test_a_refusal_gives_score_0_with_the_refusal_as_output(autograder, tmp_path, status,
+                                                            stream):
+    """Oracle: the refusal's text and Gradescope's format. Whatever the grader's exit code
+    and output stream, and even if it left a full-marks results.json, a refusal in its output
+    means score 0 with the refusal shown to the student: never a silent pass."""
+    shutil.copy(SOLUTION, autograder / "submission" / "solution.py")
+    forged = ('{"score": 50.0, "execution_time": 1.0, "output": "", "tests": [], '
+              '"visibility": "visible", "stdout_visibility": "hidden"}')
+    refusing = fake_python(tmp_path, "refusing", (
+        f"echo {shlex.quote(REFUSAL_TEXT)} {stream}; "
+        f'echo {shlex.quote(forged)} > "$AUTOGRADER_ROOT/results/results.json"; exit {status}'))
+    data = run_autograder(autograder, tmp_path, python=refusing)
+    assert data["score"] == 0 and data["tests"] == []
+    assert "This submission was not graded" in data["output"]
+    assert REFUSAL_TEXT in data["output"]
+
+
+def test_run_autograder_names_the_student_runtime(autograder, tmp_path):
+    """Oracle: the environment the grader starts with. With setup.sh's runtime in place,
+    LAB_STUDENT_RUNTIME names it; without one it is unset and the instructor's log says so."""
+    shutil.copy(SOLUTION, autograder / "submission" / "solution.py")
+    seen = tmp_path / "seen"
+    recording = fake_python(tmp_path, "recording",
+                            f'echo "runtime=$LAB_STUDENT_RUNTIME" > {seen}; exit 2')
+    run_autograder(autograder, tmp_path, python=recording)
+    assert seen.read_text().strip() == "runtime="
+    (autograder / "student-runtime" / "numpy").mkdir(parents=True)
+    run_autograder(autograder, tmp_path, python=recording)
+    assert seen.read_text().strip() == f"runtime={autograder / 'student-runtime'}"
+
+
+def test_build_runtime_holds_numpy_alone_and_replaces_a_stale_one(tmp_path):
+    """Oracle: the file system. The runtime is numpy's package and libraries copied (the
+    same files, byte for byte, no links), readable by all and writable by the owner only;
+    building it again replaces whatever was there."""
+    import numpy
+
+    runtime = tmp_path / "student-runtime"
+    (runtime / "lab").mkdir(parents=True)  # a stale or planted tree
+    assert build_runtime(runtime) == runtime
+    assert sorted(os.listdir(runtime)) == sorted(
+        p.name for p in Path(numpy.__file__).resolve().parents[1].iterdir()
+        if p.name in RUNTIME_TREES)
+    source = Path(numpy.__file__).resolve()
+    copy = runtime / "numpy" / "__init__.py"
+    assert copy.read_bytes() == source.read_bytes() and not copy.is_symlink()
+    assert copy.stat().st_ino != source.stat().st_ino
+    for folder, dirs, files in os.walk(runtime):
+        for path in [folder, *(os.path.join(folder, n) for n in dirs + files)]:
+            mode = os.lstat(path).st_mode
+            assert not stat.S_ISLNK(mode) and mode & 0o444 == 0o444 and not mode & 0o022
+    assert not list(tmp_path.glob(".student-runtime.*"))
 
 
 def test_gradescope_cli(tmp_path, capsys):

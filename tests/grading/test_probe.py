@@ -8,8 +8,11 @@ lab, notebooks and a world-readable hidden check leak and the refusal names the 
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
+import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
@@ -80,3 +83,60 @@ def test_a_canary_counts_only_with_its_real_content(tmp_path):
     assert canary.expected() == probe._digest(b"secret")
     assert probe.Canary("read", str(tmp_path / "absent"), "gone").expected() == -1
     assert probe.Canary("write", str(tmp_path), "a folder").expected() == 0
+
+
+# -- the probe in `python -m lab grade`: official grading fails closed -------------------------
+
+SOLUTION = Path(__file__).parent / "solutions" / "solution.py"
+
+
+def _grade(*args, layers: str | None = None, cwd=None):
+    env = {k: v for k, v in os.environ.items() if not k.startswith("LAB_")}
+    if layers is not None:
+        env[LAYERS_ENV] = layers
+    return subprocess.run([sys.executable, "-m", "lab", "grade", *map(str, args)],
+                          capture_output=True, text=True, timeout=300, env=env, cwd=cwd)
+
+
+@pytest.mark.skipif(not ROOT, reason="the uid-only sandbox needs root")
+@pytest.mark.parametrize("official", ["json", "class", "hidden-dir"])
+def test_official_grading_refuses_when_a_canary_leaks(official, tmp_path, hidden):
+    """Oracle: the uid layer alone leaks the world-readable lab (test above); every official
+    form must then exit 2 naming what leaked and what is missing, and write nothing."""
+    args = {"json": [SOLUTION, "--exercise", "1", "--json", tmp_path / "r.json"],
+            "class": [SOLUTION.parent, "--exercise", "1", "--csv", tmp_path / "g.csv"],
+            "hidden-dir": [SOLUTION, "--exercise", "1", "--hidden-dir", hidden]}[official]
+    proc = _grade(*args, layers="uid", cwd=tmp_path)
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert "refusing official grading" in proc.stderr
+    assert "a file of the lab package" in proc.stderr and "Missing: Landlock" in proc.stderr
+    assert not (tmp_path / "r.json").exists() and not (tmp_path / "g.csv").exists()
+
+
+@pytest.mark.skipif(not ROOT, reason="the uid-only sandbox needs root")
+def test_a_student_checking_their_own_work_is_told_in_one_line(tmp_path):
+    proc = _grade(SOLUTION, "--exercise", "1", layers="uid", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stdout + proc.stderr  # full marks, still reported
+    warnings = [line for line in proc.stdout.splitlines() if "not isolated" in line]
+    assert len(warnings) == 1 and warnings[0].startswith("WARNING: this run is not isolated")
+
+
+@pytest.mark.skipif(not HAS_LANDLOCK, reason="this kernel offers no Landlock")
+def test_results_json_records_the_active_measures(tmp_path):
+    proc = _grade(SOLUTION, "--exercise", "1", "--json", tmp_path / "r.json", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    data = json.loads((tmp_path / "r.json").read_text())
+    isolation = data["extra_data"]["isolation"]
+    assert isolation["isolated"] is True and isolation["leaks"] == []
+    assert any(m.startswith("landlock") for m in isolation["measures"])
+    assert "Sandbox: isolated" in data["output"] and "Sandbox: isolated" in proc.stdout
+
+
+@pytest.mark.skipif(not ROOT, reason="the uid-only sandbox needs root")
+def test_check_isolation_prints_the_probe_and_exits_by_it(tmp_path):
+    bad = _grade("--check-isolation", layers="uid", cwd=tmp_path)
+    assert bad.returncode == 1 and "NOT isolated" in bad.stdout
+    assert "refusing official grading" in bad.stdout
+    if HAS_LANDLOCK:
+        good = _grade("--check-isolation", cwd=tmp_path)
+        assert good.returncode == 0 and good.stdout.startswith("Sandbox: isolated")

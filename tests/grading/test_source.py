@@ -3,18 +3,26 @@
 Oracles: the notebooks and files are written here by hand, so the kept functions and the exact
 dropped lines (cell numbers over all cells, 1-based lines within the cell) are known; the kept
 source is checked by compiling and running it here (these are our own fixtures, not student
-code) and comparing rot_x with the lecture's A_x from lab.rotations.
+code) and comparing rot_x with the lecture's A_x from lab.rotations. The hostile files (too
+large, too deep, links, FIFOs) are generated in tmp_path; each test names its oracle.
 """
 
 from __future__ import annotations
 
 import json
+import os
 
 import nbformat
 import numpy as np
 import pytest
 
-from lab.grading.source import Submission, load_submission
+from lab.grading.source import (
+    MAX_BYTES,
+    MAX_CODE_CHARS,
+    MAX_DEPTH,
+    Submission,
+    load_submission,
+)
 from lab.rotations import rot_x as lab_rot_x
 
 ROT_X = """\
@@ -168,3 +176,137 @@ def test_bad_paths(tmp_path):
     (tmp_path / "list.ipynb").write_text(json.dumps({"worksheets": []}))
     with pytest.raises(ValueError, match="no list of cells"):
         load_submission(tmp_path / "list.ipynb")
+
+
+# ---------------------------------------------------------------------------- hostile files
+
+
+def _py(tmp_path, text, name="submission.py"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_a_file_over_the_size_cap_is_refused_before_parsing(tmp_path):
+    """Oracle: the cap and the file's size, both in the message (a sparse file: nothing
+    written); a notebook's message says how to shrink it."""
+    for name in ("big.py", "big.ipynb"):
+        with open(tmp_path / name, "wb") as f:
+            f.truncate(MAX_BYTES + 1)
+        with pytest.raises(ValueError) as info:
+            load_submission(tmp_path / name)
+        message = str(info.value)
+        assert f"{name} is {MAX_BYTES + 1} bytes" in message and str(MAX_BYTES) in message
+        assert ("clear the notebook's outputs" in message) == name.endswith(".ipynb")
+
+
+def test_code_over_the_code_cap_is_refused(tmp_path):
+    """Oracle: the count of characters written, named in the message with the cap."""
+    text = "x = 1\n" * (MAX_CODE_CHARS // 6 + 1)
+    with pytest.raises(ValueError, match=f"holds {len(text)} characters of code; the grader "
+                       f"parses at most {MAX_CODE_CHARS}"):
+        load_submission(_py(tmp_path, text))
+
+
+@pytest.mark.parametrize("text", ["[" * 200_000, '{"cells": ' + '{"a": ' * 100_000])
+def test_deeply_nested_notebook_json_is_a_clear_error(tmp_path, text):
+    """Oracle: the message; never a RecursionError."""
+    path = tmp_path / "deep.ipynb"
+    path.write_text(text)
+    with pytest.raises(ValueError, match=r"deep\.ipynb is not a notebook the grader can read: its "
+                       "JSON is nested too deeply"):
+        load_submission(path)
+
+
+DEEP = {
+    "unary minus": "X = " + "-" * 60_000 + "1",
+    "attributes": "X = a" + ".b" * 30_000,
+    "calls": "X = f" + "()" * 20_000,
+    "sums": "X = " + "1 + " * 15_000 + "1",
+    "subscripts": "X = a" + "[0]" * 20_000,
+}
+
+
+@pytest.mark.parametrize("kind", sorted(DEEP))
+def test_a_too_deep_cell_is_dropped_and_the_others_kept(tmp_path, kind):
+    """Oracle: the notebook written here: cell 2 is ~60 KB nested beyond Python's parser, cells
+    1 and 3 are ordinary; the deep cell is dropped with its reason, rot_x and rot_y are kept."""
+    path = _notebook(tmp_path, ["import numpy as np\n" + ROT_X, DEEP[kind],
+                                "def rot_y(beta):\n    return beta"])
+    sub = load_submission(path)
+    assert sub.functions == ("rot_x", "rot_y")
+    assert sub.dropped == ("cell 2: nested too deeply for Python's parser (cell skipped)",)
+    np.testing.assert_allclose(_run(sub)["rot_x"](0.4), lab_rot_x(0.4), atol=1e-15)
+
+
+@pytest.mark.parametrize("kind", sorted(DEEP))
+def test_a_too_deep_py_file_is_a_clear_error(tmp_path, kind):
+    """Oracle: the message naming the file; a .py is one unit, so nothing of it is gradable."""
+    with pytest.raises(ValueError, match=r"submission\.py cannot be graded: nested too deeply"):
+        load_submission(_py(tmp_path, ROT_X + DEEP[kind] + "\n"))
+
+
+def test_too_many_parentheses_is_a_syntax_error(tmp_path):
+    """Oracle: Python's own rule (at most 200 nested parentheses): the cell is dropped as any
+    syntax error is, the other cells kept."""
+    sub = load_submission(_notebook(tmp_path, [ROT_X, "X = " + "(" * 30_000 + ")" * 30_000]))
+    assert sub.functions == ("rot_x",)
+    assert sub.dropped == ("cell 2: SyntaxError: too many nested parentheses at line 1 "
+                           "(cell skipped)",)
+
+
+def test_nesting_is_kept_up_to_the_limit_and_dropped_beyond(tmp_path):
+    """Oracle: the depth by construction: ``X = -…-1`` with k minus signs is k + 2 levels deep
+    (the Assign, k UnaryOps, the constant): k = MAX_DEPTH - 2 is kept (and evaluates to 1 for
+    an even k), one more is dropped with the limit named."""
+    k = MAX_DEPTH - 2
+    assert k % 2 == 0
+    sub = load_submission(_py(tmp_path, f"X = {'-' * k}1\nY = {'-' * (k + 1)}1\n"))
+    assert _run(sub)["X"] == 1 and "Y" not in _run(sub)
+    assert sub.dropped == (f"line 2: Y = {'-' * 55}… (nested more than {MAX_DEPTH} levels "
+                           f"deep, the grader's limit)",)
+
+
+def test_a_constant_too_long_to_write_out_is_dropped(tmp_path):
+    """Oracle: Python's limit on int -> str (sys.get_int_max_str_digits): a 20 000-digit hex
+    constant parses but cannot be re-emitted; it is dropped, the function kept."""
+    sub = load_submission(_py(tmp_path, ROT_X + "X = 0x" + "f" * 20_000 + "\n"))
+    assert sub.functions == ("rot_x",)
+    (line,) = sub.dropped
+    assert line.startswith("line 4: X = 0xfff") and line.endswith(
+        "(a number too long for the grader to write out)")
+
+
+def test_a_null_byte_skips_its_cell(tmp_path):
+    """Oracle: Python refuses source with a null byte; the cell is dropped, named."""
+    sub = load_submission(_notebook(tmp_path, [ROT_X, "X = 1\0"]))
+    assert sub.functions == ("rot_x",)
+    (line,) = sub.dropped
+    assert line.startswith("cell 2: ") and "null bytes" in line and line.endswith("(cell skipped)")
+
+
+def test_links_and_fifos_are_not_read(tmp_path):
+    """Oracle: the file types made here: a symbolic link is refused by its own name (the
+    target is never read), a FIFO is "not a file" (and opening it does not block)."""
+    target = _py(tmp_path, ROT_X, "target.py")
+    (tmp_path / "link.py").symlink_to(target)
+    with pytest.raises(ValueError, match=r"link\.py is a symbolic link"):
+        load_submission(tmp_path / "link.py")
+    os.mkfifo(tmp_path / "fifo.py")
+    with pytest.raises(ValueError, match="not a file"):
+        load_submission(tmp_path / "fifo.py")
+
+
+def test_many_dropped_statements_are_each_listed(tmp_path):
+    """Oracle: the count written: 20 000 dropped calls, each listed with its own line number
+    (the snippets come from one split of the code, not one per statement)."""
+    sub = load_submission(_py(tmp_path, "f()\n" * 20_000))
+    assert len(sub.dropped) == 20_000
+    assert sub.dropped[-1] == "line 20000: f() (a top-level statement)"
+
+
+def test_snippets_count_lines_as_python_does(tmp_path):
+    """Oracle: Python's line numbering: a form feed or U+2028 inside a string does not end a
+    line, so the dropped statement after it is quoted from its own line."""
+    sub = load_submission(_py(tmp_path, 'S = "a\x0cb\u2028c"\nprint(S)\n'))
+    assert sub.dropped == ("line 2: print(S) (a top-level statement)",)
