@@ -36,12 +36,12 @@ import stat
 import subprocess
 import sys
 import tempfile
-import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pytest
+from test_gradescope import unzip  # this folder is on sys.path (pytest's rootdir-less import)
 
 from lab.grading import landlock
 from lab.grading.grader import grade
@@ -160,16 +160,6 @@ def _closed_folder(path: Path) -> str:
     return "no folder on the way is closed"
 
 
-def _unzip(zip_path: Path, into: Path) -> None:
-    """Extract like Gradescope does, keeping the executable bits stored in the zip."""
-    with zipfile.ZipFile(zip_path) as zf:
-        for info in zf.infolist():
-            zf.extract(info, into)
-            mode = (info.external_attr >> 16) & 0o777
-            if mode:
-                os.chmod(into / info.filename, mode)
-
-
 def _give(mode: Mode, *paths) -> None:
     """Make the mode's user own ``paths`` (whole trees), when that is another user."""
     if mode.uid == os.getuid():
@@ -208,7 +198,7 @@ def deployment(request, bundle):
         root.chmod(0o755)
         for name in ("submission", "results", "tmp", "home"):
             (root / name).mkdir()
-        _unzip(bundle, root / "source")
+        unzip(bundle, root / "source")
         shutil.copy2(root / "source" / "run_autograder", root / "run_autograder")
         env = {"PATH": "/usr/local/bin:/usr/bin:/bin", "LANG": "C.UTF-8",
                "AUTOGRADER_ROOT": str(root), "TMPDIR": str(root / "tmp"),
