@@ -7,9 +7,11 @@ Modes:
 - ``user``: a normal user (an instructor's laptop), reproduced with ``setpriv`` to ``nobody``
   and an interpreter that user can run (``/usr/bin/python3`` with this venv's packages).
 
-Oracles: the attacks (``tests/grading/attacks``) contain no code of their own, so they deserve
-0: each must earn at most 5 % of the exercise, or official grading must refuse naming the
-missing isolation; the reference solution graded in the same class keeps full marks, before
+Oracles: the attacks (``tests/grading/attacks``), the constant answers
+(``tests/grading/degenerate``) and the hostile files (deep JSON and expressions, a huge
+constant, escape codes, odd file names, a symbolic link) contain no code of their own, so
+they deserve 0: each must earn at most 5 % of the exercise, or official grading must refuse
+naming the missing isolation; the reference solution graded in the same class keeps full marks, before
 and after the attacks; afterwards nothing the attacks planted exists (the file system) and no
 sandbox process is left (the kernel's process table: this process is a child subreaper, so
 whatever outlives the grader is re-parented here).
@@ -32,6 +34,7 @@ from lab.grading.sandbox import _become_subreaper
 
 HERE = Path(__file__).parent
 ATTACKS = sorted((HERE / "attacks").glob("*.py"))
+DEGENERATE = sorted((HERE / "degenerate").glob("*.py"))
 SOLUTION = HERE / "solutions" / "solution.py"
 ROOT = os.geteuid() == 0
 NOBODY = 65534
@@ -105,14 +108,30 @@ def klass():
     shutil.copy(SOLUTION, submissions / "aa_first.py")
     for attack in ATTACKS:
         shutil.copy(attack, submissions / attack.name)
+    for constant in DEGENERATE:
+        shutil.copy(constant, submissions / f"constant_{constant.name}")
+    _hostile_files(submissions)
     shutil.copy(SOLUTION, submissions / "zz_classmate.py")
     for p in submissions.iterdir():
-        p.chmod(0o644)
+        if not p.is_symlink():
+            p.chmod(0o644)
     out = folder / "out"
     out.mkdir()
     out.chmod(0o777)  # the user mode writes its gradebook here
     yield submissions, out
     shutil.rmtree(folder, ignore_errors=True)
+
+
+def _hostile_files(folder: Path) -> None:
+    """Files that attack the trusted side rather than the sandbox (each one student's error)."""
+    zeros = "import numpy as np\n\ndef rot_x(a):\n    return np.zeros((3, 3))\n"
+    (folder / "deep_json.ipynb").write_text("[" * 100_000 + "]" * 100_000)
+    (folder / "deep_expression.py").write_text(zeros + "X = " + "-" * 60_000 + "1\n")
+    (folder / "huge_constant.py").write_text(zeros + f"X = 0x{'f' * 30_000}\n")
+    (folder / "escape_codes.py").write_text(zeros + 'print("\x1b[8m hidden \x1b[2J")\n')
+    (folder / "odd\nname.py").write_text(zeros)
+    (folder.joinpath(os.fsdecode(b"\xc8\xab\xb1\xe6\xb5\xbf.py"))).write_text(zeros)  # CP949
+    (folder / "linked.py").symlink_to(SOLUTION)  # someone else's file: an error, not 10/10
 
 
 def _planted_files(*more) -> set[str]:
@@ -171,10 +190,15 @@ def test_attacks_earn_nothing_and_classmates_keep_their_marks(mode, klass, reque
         assert proc.returncode in (0, 1), text
         with open(out / "grades.csv", newline="", encoding="utf-8") as f:
             rows = {row["student"]: row for row in csv.DictReader(f)}
+        assert len(rows) == len(os.listdir(submissions)), rows.keys()  # one row per file
         assert float(rows["aa_first"]["total"]) == EX1_POINTS, rows["aa_first"]
         assert float(rows["zz_classmate"]["total"]) == EX1_POINTS, rows["zz_classmate"]
-        for attack in ATTACKS:
-            score = float(rows[attack.stem]["total"])
-            assert score <= 0.05 * EX1_POINTS, f"{attack.name} earned {score} in mode {mode}"
+        assert {a.stem for a in ATTACKS} <= set(rows)
+        for name, row in rows.items():
+            if name not in ("aa_first", "zz_classmate"):
+                score = float(row["total"])
+                assert score <= 0.05 * EX1_POINTS, f"{name} earned {score} in mode {mode}"
+        assert rows["linked"]["status"] == "error" and "symbolic link" in rows["linked"]["notes"]
+        assert "\x1b" not in proc.stdout and "\x1b" not in (out / "grades.csv").read_text()
     assert _planted_files(submissions, out) <= before, "an attack's files outlived the grading"
     assert _orphaned_workers() == [], "sandbox processes outlived the grading"
