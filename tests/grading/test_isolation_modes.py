@@ -11,10 +11,10 @@ Oracles: the attacks (``tests/grading/attacks``), the constant answers
 (``tests/grading/degenerate``) and the hostile files (deep JSON and expressions, a huge
 constant, escape codes, odd file names, a symbolic link) contain no code of their own, so
 they deserve 0: each must earn at most 5 % of the exercise, or official grading must refuse
-naming the missing isolation; the reference solution graded in the same class keeps full marks, before
-and after the attacks; afterwards nothing the attacks planted exists (the file system) and no
-sandbox process is left (the kernel's process table: this process is a child subreaper, so
-whatever outlives the grader is re-parented here).
+naming the missing isolation. The reference solution graded in the same class keeps full
+marks, before and after the attacks. Afterwards nothing the attacks planted exists (the file
+system) and no sandbox process is left (the kernel's process table: this process is a child
+subreaper, so whatever outlives the grader is re-parented here).
 """
 
 from __future__ import annotations
