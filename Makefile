@@ -21,8 +21,13 @@ demo: $(STAMP)
 	$(BIN)/python -m lab compare
 	$(BIN)/python -m lab compare --random 10000 --seed 0
 
+# Only the project's own files (what `ruff check .` covered before, by name): a submissions/
+# folder of student code, a release/ or a student pack left by the README's commands is not
+# linted. tests/test_tree.py runs this target's command in a copy of the tree.
+LINT_PATHS := lab tests benchmarks models notebooks pyproject.toml
+
 lint: $(STAMP)
-	$(BIN)/ruff check .
+	$(BIN)/ruff check $(LINT_PATHS)
 
 test: $(STAMP) lint
 	$(BIN)/python -m pytest

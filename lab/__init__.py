@@ -1,6 +1,7 @@
 """The kinematics lab: hand-written DH forward kinematics, checked frame by frame against MuJoCo.
 
-The submodules follow the lecture, one concept each (see ``DESIGN.md`` in the shared folder):
+The submodules follow the lecture, one concept each (where its text is garbled, the lab's
+errata page ``notebooks/errata.md`` says what the lab does instead):
 
 - :mod:`lab.rotations`: elementary rotations, Z-X-Z Euler and X-Y-Z Cardan angles, their rates;
 - :mod:`lab.transforms`: homogeneous transforms ʲD_i = [[ʲA_i, ʲr_ji], [0 0 0 1]];

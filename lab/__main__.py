@@ -15,6 +15,23 @@ class _BadInput(Exception):
     """Raised for input the user must fix; the CLI prints it and exits 2."""
 
 
+def _model_arg(text: str):
+    """A ``--model`` / ``MODEL`` argument: a file that exists is used as it is; otherwise the
+    name of a model that ships with the lab (``rrr``, ``gimbal_zxz.xml`` …) is that model, so
+    that the commands work from any folder. Anything else is passed on unchanged (the loader
+    then says the file does not exist, exit 2)."""
+    import os
+
+    from lab import robots
+
+    if os.path.exists(text) or os.sep in text or (os.altsep and os.altsep in text):
+        return text
+    try:
+        return robots.model_file(text)
+    except ValueError:
+        return text
+
+
 def _cmd_compare(args) -> int:
     import numpy as np
 
@@ -23,7 +40,7 @@ def _cmd_compare(args) -> int:
 
     name = args.robot or "rrr"
     chain = robots.robot(name)  # an unknown name: ValueError listing the valid ones (exit 2)
-    model = args.model or robots.model_path(name)
+    model = _model_arg(args.model) if args.model else robots.model_path(name)
     if args.q is not None and args.random is not None:
         raise _BadInput("give either --q or --random, not both")
     if args.q is not None:
@@ -56,7 +73,7 @@ def _cmd_extract(args) -> int:
     if args.site is not None and args.body is not None:
         raise _BadInput("give either --site or --body, not both")
     end, kind = (args.site, "site") if args.site is not None else (args.body, "body")
-    result = extract(args.model, end, kind=None if end is None else kind)
+    result = extract(_model_arg(args.model), end, kind=None if end is None else kind)
     print(result.format())
     print()
     q = np.random.default_rng(args.seed).uniform(-np.pi, np.pi, size=(100, result.chain.n))
@@ -85,7 +102,7 @@ def _cmd_render(args) -> int:
     from lab import robots
     from lab.render import render, save_png
 
-    model = Path(args.model) if args.model else robots.model_path("rrr")
+    model = Path(_model_arg(args.model)) if args.model else robots.model_path("rrr")
     q = args.q
     if q is None and args.model is None:
         q = robots.RRR_Q  # the lecture's (π/6, −π/4, π/3)
@@ -146,29 +163,57 @@ def _cmd_grade(args) -> int:
         raise _BadInput(str(exc)) from None
     except (ValueError, grader.GraderError) as exc:  # messages may quote a student's file
         raise _BadInput(report.safe_text(exc, report.BLOCK_CHARS, lines=True)) from None
-    except OSError as exc:
-        raise _BadInput(f"cannot write the results: {report.safe_text(exc)}") from None
+    except OSError as exc:  # not one of the grader's own operations: name the file that failed
+        raise _BadInput(report.safe_text(grader.os_error_text("finish grading", exc),
+                                         report.BLOCK_CHARS)) from None
     print(text)
     return 0 if ok else 1
 
 
-def _cmd_gradescope(args) -> int:
-    from lab.grading.gradescope import build
+def _missing_extra(command: str, exc: ModuleNotFoundError) -> _BadInput:
+    """The one line for an instructor command whose dependency is not installed (a module of
+    the lab itself missing is a bug, not a missing extra: it is raised as it is)."""
+    name = exc.name or ""
+    if not name or name == "lab" or name.startswith("lab."):
+        raise exc
+    return _BadInput(f"'{command}' needs the Python package {name!r}, which comes with the lab's "
+                     f"instructor extra: pip install 'kinematics-lab[instructor]' (in a "
+                     f"checkout: pip install -e '.[instructor]')")
 
+
+def _cmd_gradescope(args) -> int:
     try:
+        from lab.grading.gradescope import build
+
         print(build(args.out, hidden_dir=args.hidden_dir, exercises=args.exercise))
+    except ModuleNotFoundError as exc:
+        raise _missing_extra("gradescope", exc) from None
     except OSError as exc:
         raise _BadInput(f"cannot write {args.out!r}: {exc}") from None
     return 0
 
 
 def _cmd_release(args) -> int:
-    from lab.grading.release import release
+    from pathlib import Path
 
     try:
-        paths = release(args.out, src_dir=args.src)
-    except OSError as exc:
-        raise _BadInput(f"cannot write the student notebooks into {args.out!r}: {exc}") from None
+        from lab.grading.release import pack, release
+    except ModuleNotFoundError as exc:
+        raise _missing_extra("release", exc) from None
+
+    if args.zip and args.pack is None:
+        raise _BadInput("--zip writes the student pack as a zip: give it with --pack [DIR]")
+    try:
+        if args.pack is None:
+            paths = release(args.out, src_dir=args.src)
+        else:
+            folder = Path(args.pack).resolve()
+            zip_path = folder.with_name(folder.name + ".zip") if args.zip else None
+            paths = pack(args.pack, zip_path=zip_path, src_dir=args.src)
+    except OSError as exc:  # its text names the file that failed
+        what = "notebooks" if args.pack is None else "pack"
+        where = args.out if args.pack is None else args.pack
+        raise _BadInput(f"writing the student {what} into {where!r} failed: {exc}") from None
     for path in paths:
         print(path)
     return 0
@@ -185,9 +230,22 @@ def _seed(text: str) -> int:
     return value
 
 
+def _prog() -> str:
+    """How the user started the command line: ``kinlab`` (the console script) or
+    ``python -m lab``; both run :func:`main`."""
+    import os
+
+    name = os.path.basename(sys.argv[0]) if sys.argv and sys.argv[0] else ""
+    return "kinlab" if name.startswith("kinlab") else "python -m lab"
+
+
+_MODEL_HELP = ("an MJCF file, or the name of a model shipped with the lab (rrr, gimbal_zxz, "
+               "puma560 …: the files of lab.robots.MODELS_DIR)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="python -m lab",
+        prog=_prog(),
         description="The kinematics lab: DH forward kinematics checked against MuJoCo.",
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -203,7 +261,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the gallery robot: rrr (default), planar_rr, planar_rrr, scara, "
                    "stanford, puma560, panda")
     p.add_argument("--model", metavar="PATH",
-                   help="MJCF file (default: models/NAME.xml, models/rrr.xml for the RRR)")
+                   help=f"{_MODEL_HELP} (default: the lab's own model of the robot, "
+                   "models/NAME.xml)")
     p.add_argument("--q", type=float, nargs="+", metavar="Q",
                    help="one configuration, radians for revolute joints and metres for "
                    "prismatic ones (default for the RRR: π/6 −π/4 π/3; for the other robots "
@@ -225,7 +284,7 @@ def build_parser() -> argparse.ArgumentParser:
         "each parameter was found; then check it against MuJoCo at 100 random q. Exit 0 if "
         "it agrees within 1e-12, 1 if not, 2 on bad input.",
     )
-    p.add_argument("model", metavar="MODEL", help="MJCF file")
+    p.add_argument("model", metavar="MODEL", help=_MODEL_HELP)
     p.add_argument("--site", metavar="NAME", help="the end frame: a site")
     p.add_argument("--body", metavar="NAME", help="the end frame: a body")
     p.add_argument("--seed", type=_seed, default=0, metavar="S", help="seed for the check's q")
@@ -253,7 +312,8 @@ def build_parser() -> argparse.ArgumentParser:
         "configuration, with every site drawn as an RGB triad, and write a PNG. Prints its "
         "path. Exit 0 on success, 2 on bad input or when no offscreen OpenGL is available.",
     )
-    p.add_argument("--model", metavar="PATH", help="MJCF file (default: models/rrr.xml)")
+    p.add_argument("--model", metavar="PATH",
+                   help=f"{_MODEL_HELP} (default: the lab's models/rrr.xml)")
     p.add_argument("--q", type=float, nargs="+", metavar="Q",
                    help="the joint coordinates (qpos; radians for hinges, metres for slides); "
                    "default without --model: the RRR at the lecture's π/6 −π/4 π/3; with "
@@ -272,11 +332,22 @@ def build_parser() -> argparse.ArgumentParser:
         description="Write the student version of every notebook in notebooks/exercises/: each "
         "solution block (### BEGIN SOLUTION ... ### END SOLUTION) becomes raise "
         "NotImplementedError(...), outputs and execution counts are stripped, metadata "
-        "cleaned. Prints each path. Exit 0 on success, 2 on bad input (unbalanced markers, an "
-        "output folder inside the exercise folder).",
+        "cleaned, and each records its exercise (metadata kinematics_lab.exercise, from the "
+        "name exN_*.ipynb). With --pack, writes the student pack instead. Files are written "
+        "mode 0644. Prints each path. Exit 0 on success, 2 on bad input (unbalanced markers, "
+        "an output folder inside the exercise folder, no source checkout for --pack).",
     )
-    p.add_argument("--out", default="release", metavar="DIR",
-                   help="the folder to write into (default: release/)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--out", default="release", metavar="DIR",
+                       help="the folder to write the student notebooks into (default: release/)")
+    where.add_argument("--pack", nargs="?", const="student-pack", metavar="DIR",
+                       help="write the student pack instead, a self-contained folder: the "
+                       "student notebooks (exercises/), the lecture notebooks, the errata page, "
+                       "the lab's wheel (built from this checkout) and a Korean README; every "
+                       "notebook's first cell installs the wheel when lab is missing (default "
+                       "DIR: student-pack/)")
+    p.add_argument("--zip", action="store_true",
+                   help="with --pack: also write the pack as DIR.zip")
     p.add_argument("--src", metavar="DIR",
                    help="the folder of instructor notebooks (default: notebooks/exercises/)")
     p.set_defaults(func=_cmd_release)
@@ -294,7 +365,9 @@ def build_parser() -> argparse.ArgumentParser:
         "removed first: a run that fails leaves none. Before grading, a sandboxed probe "
         "checks that the student's code can reach nothing but the standard library, numpy "
         "and its scratch folder; official grading (--json, a folder, --hidden-dir) refuses "
-        "with exit 2 when it can.",
+        "with exit 2 when it can. Without --exercise, each file is graded on the exercise its "
+        "notebook records (release writes it into the notebook's metadata), else on the "
+        "exercises whose functions it defines, else on all; the report says which and why.",
     )
     p.add_argument("submission", metavar="SUBMISSION", nargs="?",
                    help="the notebook or .py file, or a folder of them (a class)")
@@ -302,7 +375,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="only run the sandbox probe and print what the student's code could "
                    "reach here (exit 0 isolated, 1 not)")
     p.add_argument("--exercise", type=int, action="append", metavar="N",
-                   help="grade only exercise N (repeatable)")
+                   help="grade only exercise N (repeatable; default: the exercise the notebook "
+                   "records, else those whose functions the file defines, else all)")
     p.add_argument("--json", metavar="PATH",
                    help="also write Gradescope's results.json to PATH (for a folder: one "
                    "STUDENT.json per submission in the folder PATH)")

@@ -14,10 +14,11 @@ The **standard** (Spong, Corke's ``RevoluteDH``) convention is available by one 
 switch, ``Chain(..., convention="standard")``: row i holds (θ_i, d_i, a_i, α_i), joint i turns
 about z_{i-1}, and ⁱ⁻¹D_i = Rot_z(θ_i) Trans_z(d_i) Trans_x(a_i) Rot_x(α_i).
 
-Erratum 6 of the lecture notes: step 1 of the lecture's frame-assignment guide ("z_{i-1} is the
-axis of joint i") is the standard numbering; everything else in the lecture (the parameter
-definitions, the link matrix above, the RRR table, "B_0 coincides with B_1 at q_1 = 0") is the
-modified convention, where z_i is the axis of joint i. The lab follows the modified one.
+Errata entry 6 (notebooks/errata.md#e6): step 1 of the lecture's frame-assignment guide
+("z_{i-1} is the axis of joint i") is the standard numbering; everything else in the lecture
+(the parameter definitions, the link matrix above, the RRR table, "B_0 coincides with B_1 at
+q_1 = 0") is the modified convention, where z_i is the axis of joint i. The lab follows the
+modified one.
 
 A chain multiplies its link transforms left to right, ⁰D_n = ⁰D_1 ¹D_2 … ⁿ⁻¹D_n; angles are in
 radians and lengths in metres.

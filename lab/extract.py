@@ -7,8 +7,8 @@ tool, and a sentence per parameter saying how it was found. :func:`chain_from_mo
 just the :class:`lab.dh.Chain`. For every q, ``chain.fk(q)`` is the pose of the end frame (a site
 or body) that MuJoCo computes at ``qpos = q``, and frame B_i turns (slides) about joint i's axis.
 
-The rules (modified convention: z_i is the axis of joint i; erratum 6 of the lecture notes)
-------------------------------------------------------------------------------------------------
+The rules (modified convention: z_i is the axis of joint i; notebooks/errata.md#e6)
+------------------------------------------------------------------------------------
 Everything is read at ``qpos = 0`` (not at ``qpos0``: a hinge's ``ref`` ends up in θ_i).
 
 - **Step 1, joint axes.** Joint i's world line L_i is MuJoCo's ``xanchor`` (a point) and

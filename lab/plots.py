@@ -362,9 +362,9 @@ def plot_euler_rates(omega_body=(0.0, 1.0, 0.0), theta=None, ax=None, psi: float
     """|ψ̇|, |ϑ̇|, |φ̇| and their norm for a constant body ω as ϑ → 0 (and → π), log scale.
 
     The rates come from :func:`lab.rotations.euler_zxz_rates` (ω in the body frame K,
-    erratum 4) at (ψ, ϑ, φ) for each ϑ of ``theta`` (default: (0, π), dense near both ends).
-    The dashed line is the lecture's 1/sin ϑ, scaled by c to match the norm nearest the
-    singularity; dotted lines mark the singular ϑ = 0 and ϑ = π. ψ̇ and φ̇ blow up like
+    notebooks/errata.md#e4) at (ψ, ϑ, φ) for each ϑ of ``theta`` (default: (0, π), dense near
+    both ends). The dashed line is the lecture's 1/sin ϑ, scaled by c to match the norm nearest
+    the singularity; dotted lines mark the singular ϑ = 0 and ϑ = π. ψ̇ and φ̇ blow up like
     1/sin ϑ while ϑ̇ stays bounded. Angles of ``theta`` at a singularity (|sin ϑ| < 1e-9) are
     left out; a rate that is exactly 0 has no point on the log axis. Returns the Figure.
     """
@@ -394,9 +394,9 @@ def plot_cardan_rates(omega_body=(1.0, 0.0, 0.0), beta=None, ax=None, alpha: flo
     """|α̇|, |β̇|, |γ̇| and their norm for a constant body ω as β → ±π/2, log scale.
 
     From :func:`lab.rotations.cardan_xyz_rates` (derived in the lab: the lecture gives no
-    Cardan rate map, erratum 5) at (α, β, γ) for each β of ``beta`` (default (−π/2, π/2),
-    dense near both ends), with the 1/cos β scaling dashed and β = ±π/2 dotted; angles with
-    |cos β| < 1e-9 are left out. Returns the Figure.
+    Cardan rate map, notebooks/errata.md#e5) at (α, β, γ) for each β of ``beta`` (default
+    (−π/2, π/2), dense near both ends), with the 1/cos β scaling dashed and β = ±π/2 dotted;
+    angles with |cos β| < 1e-9 are left out. Returns the Figure.
     """
     omega = _omega(omega_body)
     beta = (_near_singular_grid(-math.pi / 2, math.pi / 2) if beta is None
@@ -413,7 +413,7 @@ def plot_cardan_rates(omega_body=(1.0, 0.0, 0.0), beta=None, ax=None, alpha: flo
     return _rate_plot(
         ax, beta, rates,
         [(r"\alpha", "alpha_dot"), (r"\beta", "beta_dot"), (r"\gamma", "gamma_dot")],
-        singular or [math.pi / 2], "cos", "derived; erratum 5",
+        singular or [math.pi / 2], "cos", "derived; errata.md#e5",
         f"Cardan X-Y-Z rates for a constant body ω = {_fmt_vec(omega)} rad/s",
         rf"$\alpha$ = {alpha:g} rad, $\gamma$ = {gamma:g} rad: $\dot\alpha$ and "
         r"$\dot\gamma$ grow like $1/\cos\beta$",

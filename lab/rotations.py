@@ -1,7 +1,8 @@
 """Rotations: elementary matrices, Z-X-Z Euler angles, Cardan X-Y-Z angles and their rate maps.
 
 This module follows the lecture "로봇의 언어: 좌표계와 변환 마스터하기" (sections on elementary
-rotations, Euler angles Z-X-Z and Cardan angles X-Y-Z) and the lab's LECTURE_NOTES.md.
+rotations, Euler angles Z-X-Z and Cardan angles X-Y-Z) and the lab's errata page,
+``notebooks/errata.md``.
 
 Conventions (binding for the whole lab)
 ---------------------------------------
@@ -24,16 +25,23 @@ Conventions (binding for the whole lab)
   each other; scalars give a (3, 3) matrix, arrays of shape S give S + (3, 3). Matrices have
   shape (..., 3, 3) and angle triples / vectors have shape (..., 3).
 
-Errata of the lecture handled here (numbers as in LECTURE_NOTES.md; each is pinned by a test):
+Errata of the lecture handled here (the lab's errata page is notebooks/errata.md; entry N has
+the anchor #eN, and a test pins each numerically):
 
-* Erratum 3 (:func:`matrix_from_euler_zxz`): the printed Z-X-Z matrix is ᴷA_I, the transpose
-  of ᴵA_K; the printed product "ᴷA_I = A_z(φ) A_x(ϑ) A_z(ψ)" holds only for passive matrices.
-* Erratum 4 (:func:`euler_zxz_rates`, :func:`euler_zxz_rate_matrix`): the rate relation takes ω
-  in the body frame K, orders the rates (φ̇, ϑ̇, ψ̇), and is singular at ϑ = 0 *and* ϑ = π.
-* Erratum 5 (:func:`matrix_from_cardan_xyz`): the printed "ᴷA_I = A_z(γ) A_y(β) A_x(α)" is the
-  passive form; the lecture gives no Cardan rate map, so :func:`cardan_xyz_rates` is derived
-  here; it is singular at β = ±π/2.
-* Erratum 1 (OCR): the lecture's ``A_2``, ``I_2``, ``K_2`` mean A_z, I_z, K_z.
+* Errata entry 3, notebooks/errata.md#e3 (:func:`matrix_from_euler_zxz`): the printed Z-X-Z
+  matrix is ᴷA_I, the transpose of ᴵA_K; the printed product "ᴷA_I = A_z(φ) A_x(ϑ) A_z(ψ)"
+  holds only for passive matrices.
+* Errata entry 4, notebooks/errata.md#e4 (:func:`euler_zxz_rates`,
+  :func:`euler_zxz_rate_matrix`): the rate relation takes ω in the body frame K, orders the
+  rates (φ̇, ϑ̇, ψ̇), and is singular at ϑ = 0 *and* ϑ = π.
+* Errata entry 5, notebooks/errata.md#e5 (:func:`matrix_from_cardan_xyz`): the printed
+  "ᴷA_I = A_z(γ) A_y(β) A_x(α)" is the passive form; the lecture gives no Cardan rate map, so
+  :func:`cardan_xyz_rates` is derived here; it is singular at β = ±π/2.
+* Errata entry 1, notebooks/errata.md#e1 (OCR): the lecture's ``A_2``, ``I_2``, ``K_2`` mean
+  A_z, I_z, K_z.
+* Errata entry 10, notebooks/errata.md#e10 (:func:`euler_zxz_rates`): what "diverges" near
+  ϑ = 0 is the Euler-angle rates, for a finite ω; the lecture's "각속도 변화율" (literally the
+  rate of change of the angular velocity) is not what the relation gives.
 
 Errors: bad input (non-numeric, NaN/inf, wrong trailing shape, not a rotation) raises
 ``ValueError`` naming the argument; an angle set at a singularity of a rate map raises
@@ -225,7 +233,9 @@ def rot_y(beta) -> np.ndarray:
 
 
 def rot_z(gamma) -> np.ndarray:
-    """Active elementary rotation about z, the lecture's A_z(γ) (OCR'd as ``A_2``, erratum 1).
+    """Active elementary rotation about z, the lecture's A_z(γ) (OCR'd as ``A_2``).
+
+    Errata entry 1 (notebooks/errata.md#e1): the lecture's ``A_2(·)`` is this matrix.
 
     A_z(γ) = [[cos γ, −sin γ, 0], [sin γ, cos γ, 0], [0, 0, 1]]
 
@@ -334,7 +344,7 @@ def rotation_angle(A, B) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------------------
-# Euler angles Z-X-Z (lecture: "오일러 각", erratum 3)
+# Euler angles Z-X-Z (lecture: "오일러 각", errata entry 3: notebooks/errata.md#e3)
 # ---------------------------------------------------------------------------------------------
 
 
@@ -347,7 +357,7 @@ def matrix_from_euler_zxz(psi, theta, phi) -> np.ndarray:
     K_z. ᴵA_K maps body (K) coordinates to inertial (I) coordinates; its columns are K's axes
     in I, e.g. its third column is K_z = (sψ sϑ, −cψ sϑ, cϑ).
 
-    Erratum 3: the 3×3 matrix printed in the lecture,
+    Errata entry 3 (notebooks/errata.md#e3): the 3×3 matrix printed in the lecture,
     [[cψcφ − sψcϑsφ, sψcφ + cψcϑsφ, sϑsφ], [−cψsφ − sψcϑcφ, −sψsφ + cψcϑcφ, sϑcφ],
     [sψsϑ, −cψsϑ, cϑ]], is the *transpose* ᴷA_I = (ᴵA_K)ᵀ (I- to K-coordinates). The printed
     product "ᴷA_I = A_z(φ) A_x(ϑ) A_z(ψ)" is right only if A_z, A_x there are the passive
@@ -378,7 +388,7 @@ def matrix_from_euler_zxz(psi, theta, phi) -> np.ndarray:
 def euler_zxz_from_matrix(R, tol: float = 1e-9) -> np.ndarray:
     """Intrinsic Z-X-Z Euler angles (ψ, ϑ, φ) of ᴵA_K = A_z(ψ) A_x(ϑ) A_z(φ).
 
-    Read off ᴵA_K (the transpose of the lecture's printed matrix, erratum 3)::
+    Read off ᴵA_K (the transpose of the lecture's printed matrix, notebooks/errata.md#e3)::
 
         third column  (R13, R23, R33) = (sψ sϑ, −cψ sϑ, cϑ)
         third row     (R31, R32, R33) = (sϑ sφ, sϑ cφ, cϑ)
@@ -396,12 +406,13 @@ def euler_zxz_from_matrix(R, tol: float = 1e-9) -> np.ndarray:
     Away from the singularity both give the same φ; this way the angles reproduce R to rounding
     (≈1e-15) however close ϑ is to 0 or π.
 
-    Singularity (the lecture's "특이점"; erratum 4: at ϑ = 0 *and* ϑ = π): if sin ϑ < ``tol``
-    the first and third axes are aligned and only ψ + φ (ϑ ≈ 0) or ψ − φ (ϑ ≈ π) is determined.
-    Rule: **φ = 0 and ψ takes the whole angle**, ψ = atan2(R21, R11) (with φ = 0,
-    R = A_z(ψ) A_x(ϑ), whose first column is (cψ, sψ, 0)). One :class:`SingularityWarning` is
-    emitted per call, saying how many matrices were singular. For an exactly singular R the
-    result reproduces R to rounding; for 0 < sin ϑ < tol the error is below about 2·sin ϑ.
+    Singularity (the lecture's "특이점"; notebooks/errata.md#e4: at ϑ = 0 *and* ϑ = π): if
+    sin ϑ < ``tol`` the first and third axes are aligned and only ψ + φ (ϑ ≈ 0) or ψ − φ
+    (ϑ ≈ π) is determined. Rule: **φ = 0 and ψ takes the whole angle**, ψ = atan2(R21, R11)
+    (with φ = 0, R = A_z(ψ) A_x(ϑ), whose first column is (cψ, sψ, 0)). One
+    :class:`SingularityWarning` is emitted per call, saying how many matrices were singular. For
+    an exactly singular R the result reproduces R to rounding; for 0 < sin ϑ < tol the error is
+    below about 2·sin ϑ.
 
     Parameters
     ----------
@@ -449,7 +460,7 @@ def euler_zxz_from_matrix(R, tol: float = 1e-9) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------------------
-# Cardan (Tait-Bryan) angles X-Y-Z (lecture: "카르단 각", erratum 5)
+# Cardan (Tait-Bryan) angles X-Y-Z (lecture: "카르단 각", errata entry 5: notebooks/errata.md#e5)
 # ---------------------------------------------------------------------------------------------
 
 
@@ -465,8 +476,8 @@ def matrix_from_cardan_xyz(alpha, beta, gamma) -> np.ndarray:
          [ cαsγ + sαsβcγ,      cαcγ − sαsβsγ,     −sαcβ ],
          [ sαsγ − cαsβcγ,      sαcγ + cαsβsγ,      cαcβ ]]
 
-    Erratum 5: the lecture's "ᴷA_I = A_z(γ) A_y(β) A_x(α)" is the passive form; with the
-    active matrices it reads ᴷA_I = (ᴵA_K)ᵀ = A_z(γ)ᵀ A_y(β)ᵀ A_x(α)ᵀ.
+    Errata entry 5 (notebooks/errata.md#e5): the lecture's "ᴷA_I = A_z(γ) A_y(β) A_x(α)" is
+    the passive form; with the active matrices it reads ᴷA_I = (ᴵA_K)ᵀ = A_z(γ)ᵀ A_y(β)ᵀ A_x(α)ᵀ.
 
     Parameters
     ----------
@@ -508,12 +519,12 @@ def cardan_xyz_from_matrix(R, tol: float = 1e-9) -> np.ndarray:
         R21 + R32 = (1 + sβ) sin(α + γ),   R22 − R31 = (1 + sβ) cos(α + γ)   (used if sβ ≥ 0)
         R32 − R21 = (1 − sβ) sin(α − γ),   R22 + R31 = (1 − sβ) cos(α − γ)   (used if sβ < 0)
 
-    Singularity (erratum 5: β = ±π/2, where the first and third axes align): if cos β < ``tol``
-    only α + γ (β ≈ π/2) or α − γ (β ≈ −π/2) is determined. Rule: **γ = 0 and α takes the
-    whole angle**, α = atan2(R32, R22) (with γ = 0, R = A_x(α) A_y(β), whose second column is
-    (0, cα, sα)). One :class:`SingularityWarning` per call, counting the singular matrices.
-    Exactly singular R are reproduced to rounding; for 0 < cos β < tol the error is below
-    about 2·cos β.
+    Singularity (notebooks/errata.md#e5: β = ±π/2, where the first and third axes align): if
+    cos β < ``tol`` only α + γ (β ≈ π/2) or α − γ (β ≈ −π/2) is determined. Rule: **γ = 0 and
+    α takes the whole angle**, α = atan2(R32, R22) (with γ = 0, R = A_x(α) A_y(β), whose second
+    column is (0, cα, sα)). One :class:`SingularityWarning` per call, counting the singular
+    matrices. Exactly singular R are reproduced to rounding; for 0 < cos β < tol the error is
+    below about 2·cos β.
 
     Parameters
     ----------
@@ -561,14 +572,15 @@ def cardan_xyz_from_matrix(R, tol: float = 1e-9) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------------------
-# angular velocity and angle rates (lecture: the 1/sin ϑ rate relation, erratum 4)
+# angular velocity and angle rates (lecture: the 1/sin ϑ rate relation, notebooks/errata.md#e4)
 # ---------------------------------------------------------------------------------------------
 
 
 def euler_zxz_singularity_distance(angles) -> np.ndarray:
     """Closeness of Z-X-Z angles to their singularity: |sin ϑ|.
 
-    0 at the singularity (ϑ = 0 or ϑ = π, erratum 4), 1 farthest from it (ϑ = π/2). The rate
+    0 at the singularity (ϑ = 0 or ϑ = π, notebooks/errata.md#e4), 1 farthest from it (ϑ = π/2).
+    The rate
     map scales like 1 / |sin ϑ|.
 
     Parameters
@@ -588,7 +600,8 @@ def euler_zxz_singularity_distance(angles) -> np.ndarray:
 def cardan_xyz_singularity_distance(angles) -> np.ndarray:
     """Closeness of Cardan X-Y-Z angles to their singularity: |cos β|.
 
-    0 at the singularity (β = ±π/2, erratum 5), 1 farthest from it (β = 0). The rate map
+    0 at the singularity (β = ±π/2, notebooks/errata.md#e5), 1 farthest from it (β = 0). The
+    rate map
     scales like 1 / |cos β|.
 
     Parameters
@@ -612,7 +625,8 @@ def euler_zxz_rate_matrix(angles, tol: float = 1e-9) -> np.ndarray:
                          [ sϑ cφ, −sϑ sφ,  0],
                          [ sφ,     cφ,     0]] · [ω_x, ω_y, ω_z]ᵀ
 
-    Erratum 4: ω = (ω_x, ω_y, ω_z) is the angular velocity expressed in the **body frame K**,
+    Errata entry 4 (notebooks/errata.md#e4): ω = (ω_x, ω_y, ω_z) is the angular velocity
+    expressed in the **body frame K**,
     and the **rows are ordered (φ̇, ϑ̇, ψ̇)**, the reverse of the angle order (ψ, ϑ, φ).
     :func:`euler_zxz_rates` returns the rates in the angle order. The matrix is singular at
     sin ϑ = 0, i.e. at ϑ = 0 **and** ϑ = π.
@@ -658,13 +672,14 @@ def euler_zxz_rates(angles, omega_body, tol: float = 1e-9) -> np.ndarray:
     """Z-X-Z Euler-angle rates (ψ̇, ϑ̇, φ̇) from the body angular velocity ω_K.
 
     This is the lecture's relation (:func:`euler_zxz_rate_matrix`), whose rows are
-    (φ̇, ϑ̇, ψ̇), reordered to the angle order (ψ̇, ϑ̇, φ̇) (erratum 4)::
+    (φ̇, ϑ̇, ψ̇), reordered to the angle order (ψ̇, ϑ̇, φ̇) (notebooks/errata.md#e4)::
 
         ψ̇ = (sφ ω_x + cφ ω_y) / sϑ
         ϑ̇ =  cφ ω_x − sφ ω_y
         φ̇ = ω_z − cϑ (sφ ω_x + cφ ω_y) / sϑ
 
-    Away from the singularity the rates grow like 1/sin ϑ (no clamping); within ``tol`` of it
+    Away from the singularity the rates grow like 1/sin ϑ (no clamping) while ω stays finite:
+    what diverges is the Euler-angle rates (notebooks/errata.md#e10). Within ``tol`` of it
     (|sin ϑ| < tol, ϑ = 0 or ϑ = π) SingularityError is raised. Inverse:
     :func:`omega_from_euler_zxz_rates`.
 
@@ -743,8 +758,8 @@ def omega_from_euler_zxz_rates(angles, rates) -> np.ndarray:
 def cardan_xyz_rate_matrix(angles, tol: float = 1e-9) -> np.ndarray:
     """Cardan X-Y-Z rate matrix: [α̇, β̇, γ̇]ᵀ = M ω_K (not in the lecture; derived here).
 
-    The lecture gives no Cardan rate map (erratum 5). Derivation: for ᴵA_K = A_x(α) A_y(β)
-    A_z(γ), ω_K = α̇ (cβcγ, −cβsγ, sβ) + β̇ (sγ, cγ, 0) + γ̇ (0, 0, 1) (see
+    The lecture gives no Cardan rate map (notebooks/errata.md#e5). Derivation: for ᴵA_K = A_x(α)
+    A_y(β) A_z(γ), ω_K = α̇ (cβcγ, −cβsγ, sβ) + β̇ (sγ, cγ, 0) + γ̇ (0, 0, 1) (see
     :func:`omega_from_cardan_xyz_rates`); inverting that 3×3 matrix gives::
 
         [α̇, β̇, γ̇]ᵀ = 1/cβ · [[ cγ,       −sγ,      0 ],

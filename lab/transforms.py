@@ -13,7 +13,7 @@ origin of frame i expressed in frame j. A point P then maps as
 with ⁱZ_P = (ⁱr_iP, 1). Transforms chain left to right, so monogram names cancel like the math:
 ``D_02 = D_01 @ D_12``.
 
-Erratum 7 of the lecture notes: the lecture's display of ʲD_i is garbled; its bottom row is
+Errata entry 7 (notebooks/errata.md#e7): the lecture's display of ʲD_i is garbled; its bottom row is
 [0 0 0 1] (the text shows "[0 1 0]" and "a_{122}" debris), and "[0, 1] (1x4)" means that row.
 
 Every function is batched: leading dimensions broadcast, the last two are (4, 4) (or (3, 3) and

@@ -1,5 +1,5 @@
 <!--
-  A gimbal for the lecture's Cardan (Tait-Bryan) X-Y-Z angles ("카르단 각", erratum 5 of the lecture notes).
+  A gimbal for the lecture's Cardan (Tait-Bryan) X-Y-Z angles ("카르단 각", errata entry 5: notebooks/errata.md#e5).
 
   Three nested hinges turn the body K relative to the inertial frame I:
     1. alpha about I_x            (the outer ring, frame F1)

@@ -1,5 +1,5 @@
 <!--
-  A gimbal for the lecture's Z-X-Z Euler angles ("오일러 각", erratum 3 of the lecture notes).
+  A gimbal for the lecture's Z-X-Z Euler angles ("오일러 각", errata entry 3: notebooks/errata.md#e3).
 
   Three nested hinges turn the body K relative to the inertial frame I:
     1. psi   about I_z            (the outer ring, frame F1)

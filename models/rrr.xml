@@ -15,7 +15,7 @@
       {}^{i-1}D_i = Rot_x(alpha_{i-1}) Trans_x(a_{i-1}) Rot_z(q_i) Trans_z(d_i).
 
   Sites B0..B3 mark the DH frames, and P the tool point at ^3r_3P = (l3, 0, 0), l3 = 0.3 m
-  (erratum 9: B_3 sits on joint 3's axis, so only P shows q3). lab.robots.rrr() is the same
+  (notebooks/errata.md#e9: B_3 sits on joint 3's axis, so only P shows q3). lab.robots.rrr() is the same
   robot as a DH chain, and `python -m lab compare` checks the two frame by frame.
 
   Look at it:  python -m mujoco.viewer --mjcf=models/rrr.xml

@@ -572,7 +572,7 @@ def test_frames_all_revolute_and_all_prismatic_batches():
 
 def test_frames_base_bottom_row_single_vs_batch():
     """Property: the single and batch paths agree (1e-14) and every frame ᵂD_i, i ≥ 1, has the
-    bottom row [0 0 0 1] (erratum 7), also for a base that the constructor accepts within its
+    bottom row [0 0 0 1] (errata entry 7), also for a base that the constructor accepts within its
     tolerance (check_transform tol 1e-9) but whose bottom row is not exactly [0 0 0 1].
 
     KNOWN BUG (lab/dh.py, Chain._frames_batch, `S[1, :, 3, :] = S[0, :, 3, :]` after
@@ -672,10 +672,10 @@ def test_fk_is_last_frame_times_tool():
 
 
 def test_lecture_rrr_printed_0D3():
-    """Oracle: the lecture's printed ⁰D_3 for the RRR (erratum 8: one 4×4 matrix):
+    """Oracle: the lecture's printed ⁰D_3 for the RRR (errata entry 8: one 4×4 matrix):
     ⁰A_3 = [[c1 c23, −c1 s23, −s1], [s1 c23, −s1 s23, c1], [−s23, −c23, 0]] and
     ⁰r_03 = [l c1 c2, l s1 c2, −l s2]; also B_1 = B_0 at q_1 = 0 (lecture), and the tool point
-    P at ³r_3P = (l_3, 0, 0) moves with q_3 (erratum 9): ⁰Z_P = ⁰D_3 ³Z_P."""
+    P at ³r_3P = (l_3, 0, 0) moves with q_3 (errata entry 9): ⁰Z_P = ⁰D_3 ³Z_P."""
     l, l3 = 0.4, 0.3
     chain = Chain(rrr_rows(l), tool=testing.rigid(np.eye(3), [l3, 0.0, 0.0]))
     for q1, q2, q3 in [(0.3, -0.7, 1.1), (0.0, PI / 2, -PI / 2), (2.0, 1.0, 0.5)]:

@@ -2,23 +2,35 @@
 stored without outputs, and each runs top to bottom in a fresh kernel.
 
 Oracle: the notebooks' own assertions (each checks the lecture's claims against MuJoCo or
-mathematics with ``assert``), so a notebook whose check fails fails this test.
+mathematics with ``assert``), so a notebook whose check fails fails this test. The kernels are
+run by :mod:`notebook_runner` (this folder): a timeout per cell, IPC sockets in a private
+folder per kernel, polls that survive a lost ZeroMQ wake-up; the last tests pin those
+properties.
 """
 
 from __future__ import annotations
 
-import os
+import asyncio
+import json
+import threading
 from pathlib import Path
 
 import nbformat
 import pytest
-from nbclient import NotebookClient
+from jupyter_client.channels import AsyncZMQSocketChannel
+from nbclient.exceptions import CellTimeoutError
+from nbformat.v4 import new_code_cell, new_notebook
+from notebook_runner import SLICE, _Channel, errors, run_notebook
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 ALL_NOTEBOOKS = sorted((ROOT / "notebooks").rglob("*.ipynb"))
 # the instructor versions of the exercises (their self-checks assert against MuJoCo)
 EXERCISES = sorted((ROOT / "notebooks" / "exercises").glob("*.ipynb"))
+
+
+def _id(path: Path) -> str:
+    return path.relative_to(ROOT / "notebooks").as_posix()
 
 
 def test_the_lecture_notebooks_exist():
@@ -32,7 +44,7 @@ def test_the_lecture_notebooks_exist():
     ]
 
 
-@pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=lambda p: str(p.relative_to(ROOT)))
+@pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=_id)
 def test_notebook_is_stored_without_outputs(path):
     nb = nbformat.read(path, as_version=4)
     for k, cell in enumerate(nb.cells):
@@ -51,17 +63,122 @@ def test_the_exercise_notebooks_exist():
     ]
 
 
-@pytest.mark.parametrize("path", NOTEBOOKS + EXERCISES,
-                         ids=lambda p: str(p.relative_to(ROOT / "notebooks")))
-def test_notebook_runs_top_to_bottom(path, tmp_path, monkeypatch):
-    """Executes every cell in a fresh kernel (MPLBACKEND=Agg, headless MuJoCo via EGL)."""
-    monkeypatch.setenv("MPLBACKEND", "Agg")
-    monkeypatch.setenv("MUJOCO_GL", os.environ.get("MUJOCO_GL", "egl"))
-    monkeypatch.setenv("LAB_OUT", str(tmp_path))  # where a notebook may write files
-    nb = nbformat.read(path, as_version=4)
-    client = NotebookClient(nb, timeout=120, kernel_name="python3",
-                            resources={"metadata": {"path": str(path.parent)}})
-    client.execute()
-    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
-              if o.get("output_type") == "error"]
-    assert not errors
+@pytest.mark.parametrize("path", NOTEBOOKS + EXERCISES, ids=_id)
+def test_notebook_runs_top_to_bottom(path, tmp_path):
+    """Executes every cell in a fresh kernel (matplotlib Agg, headless MuJoCo via EGL), its
+    files written to ``LAB_OUT`` (a temporary folder); a cell that fails or hangs fails here."""
+    nb = run_notebook(path, path.parent, {"LAB_OUT": str(tmp_path)})
+    assert not errors(nb)
+
+
+# ---------------------------------------------------------------------------- the runner
+
+
+def _notebook(*sources: str):
+    return new_notebook(cells=[new_code_cell(s) for s in sources])
+
+
+def _stdout(cell) -> str:
+    return "".join(o.get("text", "") for o in cell.outputs if o.get("output_type") == "stream")
+
+
+CONNECTION = ("import json, ipykernel\n"
+              "print(json.dumps(json.loads(ipykernel.get_connection_info())))")
+
+
+def test_two_kernels_started_at_once_each_get_private_ipc_sockets(tmp_path):
+    """Oracle: each kernel's own connection info (``ipykernel.get_connection_info``): transport
+    IPC, its sockets in a folder of its own, different for the two kernels started at the same
+    moment (TCP ports picked by two kernels at once can collide: "Address already in use");
+    each folder is gone afterwards."""
+    results, failures = {}, []
+
+    def one(name: str) -> None:
+        try:
+            results[name] = run_notebook(_notebook(CONNECTION), tmp_path)
+        except Exception as exc:  # reported below, with the other kernel's result
+            failures.append(exc)
+
+    threads = [threading.Thread(target=one, args=(n,)) for n in ("a", "b")]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not failures, failures
+    infos = [json.loads(_stdout(results[n].cells[0])) for n in ("a", "b")]
+    folders = {Path(info["ip"]).parent for info in infos}
+    assert all(info["transport"] == "ipc" for info in infos)
+    assert len(folders) == 2
+    assert not any(folder.exists() for folder in folders)
+
+
+def test_a_widget_cell_runs_headless_and_its_function_runs_once(tmp_path):
+    """Oracle: ipywidgets' documented ``interact`` behaviour, which calls the function once
+    with the widget's initial value: the notebook's last cell is an ``interact`` cell (as in
+    notebooks 03 and 04), it finishes without a frontend, and its output is that one call."""
+    nb = run_notebook(_notebook(
+        "from ipywidgets import FloatSlider, interact",
+        "def show(x=0.5):\n    print('x =', x)\n\n"
+        "interact(show, x=FloatSlider(value=0.25, min=0.0, max=1.0));"), tmp_path)
+    widget_outputs = [o for o in nb.cells[1].outputs if o.get("output_type") == "display_data"]
+    assert widget_outputs and "application/vnd.jupyter.widget-view+json" in \
+        widget_outputs[0]["data"]
+    state = nb.metadata["widgets"]["application/vnd.jupyter.widget-state+json"]["state"]
+    printed = [o for m in state.values() for o in m["state"].get("outputs", [])]
+    assert [o["text"] for o in printed if o.get("name") == "stdout"] == ["x = 0.25\n"]
+
+
+def test_a_cell_that_hangs_fails_with_a_timeout(tmp_path):
+    """Oracle: nbclient's CellTimeoutError for the hanging cell (the second): a hang fails the
+    test and names the cell instead of stopping the suite; the cell before it ran."""
+    nb = _notebook("print('before')", "import time\nwhile True:\n    time.sleep(1)")
+    with pytest.raises(CellTimeoutError, match="while True"):
+        run_notebook(nb, tmp_path, cell_timeout=3)
+    assert _stdout(nb.cells[0]) == "before\n"
+
+
+class _LostWakeUp:
+    """A socket that holds a message from the start but whose wake-up was lost: a poll finds
+    the message only when the poll's time is up (as pyzmq's poll does when it times out), and a
+    poll without a timeout never returns."""
+
+    def __init__(self):
+        self.polls: list[int | None] = []
+
+    async def poll(self, timeout_ms=None):
+        self.polls.append(timeout_ms)
+        if timeout_ms is None:
+            await asyncio.Event().wait()  # forever
+        await asyncio.sleep(timeout_ms / 1000)
+        return 1
+
+
+def _channel(cls):
+    channel = cls.__new__(cls)  # no ZeroMQ: only the socket and the receive are used
+    channel.socket = _LostWakeUp()
+
+    async def received():
+        return {"msg_type": "execute_reply"}
+
+    channel._recv = received
+    return channel
+
+
+@pytest.mark.parametrize("timeout", [None, 120.0])
+def test_a_message_whose_wake_up_was_lost_is_found_within_one_slice(timeout):
+    """Oracle: the polls the channel asks of its socket. jupyter_client's own channel makes one
+    poll as long as the whole wait (nbclient: the cell's timeout; nbconvert: none, forever), so
+    with the wake-up lost it is still waiting when the test gives up on it; ours polls at most
+    SLICE at a time and has the message after one slice."""
+    stock = _channel(AsyncZMQSocketChannel)
+
+    async def bounded():
+        return await asyncio.wait_for(stock.get_msg(timeout=timeout), 1.0)
+
+    with pytest.raises(asyncio.TimeoutError):
+        asyncio.run(bounded())
+    assert stock.socket.polls == [None if timeout is None else int(timeout * 1000)]
+
+    ours = _channel(_Channel)
+    assert asyncio.run(ours.get_msg(timeout=timeout)) == {"msg_type": "execute_reply"}
+    assert ours.socket.polls == [int(SLICE * 1000)]

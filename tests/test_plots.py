@@ -220,7 +220,7 @@ def test_euler_rate_curves_are_lab_rotations_and_scale_like_1_over_sin_theta():
     np.testing.assert_allclose(overlay * np.sin(theta), overlay[i] * np.sin(theta[i]),
                                rtol=1e-12)
     assert overlay[i] == pytest.approx(np.linalg.norm(rates[i]), rel=1e-12)
-    assert _marks(ax) == [0.0, math.pi]  # both singularities marked (erratum 4)
+    assert _marks(ax) == [0.0, math.pi]  # both singularities marked (errata entry 4)
     # a grid through the singularities: those two angles are left out, the rest is drawn
     ax = plots.plot_euler_rates(omega, theta=np.linspace(0, math.pi, 11)).axes[0]
     np.testing.assert_allclose(_line(ax, "psi_dot")[0], np.linspace(0, math.pi, 11)[1:-1])

@@ -17,7 +17,7 @@ length = st.floats(0.05, 2.0, allow_nan=False)
 
 
 def lecture_D_03(q1, q2, q3, l):
-    """⁰D_3 of the lecture's case study, written out as printed (erratum 8: one 4×4 matrix)."""
+    """⁰D_3 of the lecture's case study, written out as printed (errata entry 8: one 4×4 matrix)."""
     c1, s1, c2, s2 = math.cos(q1), math.sin(q1), math.cos(q2), math.sin(q2)
     c23, s23 = math.cos(q2 + q3), math.sin(q2 + q3)
     return np.array([
@@ -37,7 +37,8 @@ def test_rrr_D_03_is_the_lecture_closed_form(q1, q2, q3, l):
 
 @given(angle, angle, angle, angle, length)
 def test_rrr_r_03_does_not_depend_on_q3(q1, q2, q3, q3_other, l):
-    """Oracle: the lecture's ⁰r_03 = [l c1 c2, l s1 c2, −l s2]ᵀ, which has no q3 (erratum 9)."""
+    """Oracle: the lecture's ⁰r_03 = [l c1 c2, l s1 c2, −l s2]ᵀ, which has no q3 (errata
+    entry 9)."""
     chain = robots.rrr(l=l)
     r_03 = chain.frames([q1, q2, q3])[3, :3, 3]
     expected = [l * math.cos(q1) * math.cos(q2), l * math.sin(q1) * math.cos(q2),
@@ -55,7 +56,7 @@ def test_rrr_tool_point_shows_q3(q1, q2, q3, l, l3):
 
 
 def test_rrr_tool_point_moves_with_q3():
-    """Property (erratum 9): P moves when only q3 changes, by a chord of radius l3."""
+    """Property (errata entry 9): P moves when only q3 changes, by a chord of radius l3."""
     chain = robots.rrr(l=0.4, l3=0.3)
     a = chain.fk([0.2, -0.3, 0.0])[:3, 3]
     b = chain.fk([0.2, -0.3, math.pi / 2])[:3, 3]
@@ -75,6 +76,33 @@ def test_rrr_table_is_the_lecture_table():
         (0.0, 0.0, 0.0, 0.0), (-math.pi / 2, 0.0, 0.0, 0.0), (0.0, 0.7, 0.0, 0.0)]
     assert all(r.joint == "revolute" for r in rows)
     assert robots.rrr().convention == "modified"
+
+
+def test_errata_entry_6_joint_i_turns_about_z_i(rrr_xml_path):
+    """Errata entry 6. Oracle: MuJoCo's joint axes of models/rrr.xml (xaxis, xanchor), at 50
+    random configurations.
+
+    With the lecture's table (modified DH) joint i turns about z_i of B_i, through its origin;
+    the lecture's step 1 numbering, z_{i-1} = joint i's axis, holds for the same robot's
+    standard table (to_standard) and fails for the lecture's own table (z_1 is not joint 2's
+    axis). Both tables give the same tool pose.
+    """
+    from lab.sim import Sim
+
+    sim = Sim(rrr_xml_path)
+    modified = robots.rrr()
+    standard = modified.to_standard()
+    for q in np.random.default_rng(6).uniform(-math.pi, math.pi, size=(50, 3)):
+        sim.set_q(q)
+        axes, anchors = sim.data.xaxis.copy(), sim.data.xanchor.copy()
+        F_mod, F_std = modified.frames(q), standard.frames(q)
+        for i in (1, 2, 3):
+            np.testing.assert_allclose(F_mod[i, :3, 2], axes[i - 1], atol=1e-12)
+            np.testing.assert_allclose(F_std[i - 1, :3, 2], axes[i - 1], atol=1e-12)
+            off_axis = np.cross(F_mod[i, :3, 3] - anchors[i - 1], axes[i - 1])
+            np.testing.assert_allclose(off_axis, 0.0, atol=1e-12)  # O_i on joint i's line
+        assert np.abs(F_mod[1, :3, 2] - axes[1]).max() > 0.5
+        np.testing.assert_allclose(modified.fk(q), standard.fk(q), atol=1e-12)
 
 
 @pytest.mark.parametrize("kwargs, name", [({"l": math.nan}, "l"), ({"l3": math.inf}, "l3"),

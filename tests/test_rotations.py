@@ -42,7 +42,7 @@ PI = math.pi
 FAST = settings(max_examples=200, deadline=None)
 
 # ---------------------------------------------------------------------------------------------
-# Oracles copied literally from the lecture (seed/000_8801bd653244a26d.txt)
+# Oracles copied literally from the lecture's printed formulas
 # ---------------------------------------------------------------------------------------------
 
 
@@ -171,6 +171,46 @@ def test_elementary_rotations_are_active_right_handed():
     np.testing.assert_allclose(rot_z(PI / 2) @ e[0], e[1], atol=1e-15)
 
 
+@FAST
+@given(psi=any_angle, theta=any_angle, phi=any_angle)
+def test_errata_entry_1_lecture_A_2_is_A_z(psi, theta, phi):
+    """Errata entry 1 (OCR: ``A_2`` is A_z). Oracle: the lecture's printed Z-X-Z matrix.
+
+    Its product "A_2(φ) A_x(ϑ) A_2(ψ)" (passive, errata entry 3) reproduces the printed matrix
+    with A_2 = A_z = rot_z; read as the elementary rotation about axis number 2 (y) it does not
+    (checked at a fixed generic angle set below, where the two readings differ by > 0.1).
+    """
+    printed = lecture_zxz_printed(psi, theta, phi)
+    as_z = rot_z(phi).T @ rot_x(theta).T @ rot_z(psi).T
+    np.testing.assert_allclose(printed, as_z, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(rot_z(psi), lecture_A_z(psi), rtol=0, atol=1e-15)
+    psi, theta, phi = 0.7, 0.5, -1.2
+    as_y = rot_y(phi).T @ rot_x(theta).T @ rot_y(psi).T
+    assert np.abs(lecture_zxz_printed(psi, theta, phi) - as_y).max() > 0.1
+
+
+@pytest.mark.parametrize("theta_1", [0.7, -2.1, PI / 2])
+def test_errata_entry_2_first_example_is_0A_i(theta_1):
+    """Errata entry 2. Oracle: MuJoCo, a body B_i on a z hinge at θ_1 and a site P fixed in it.
+
+    The first example's matrix, printed as "ⁱA_0", is MuJoCo's orientation of B_i in B_0 (⁰A_i,
+    "from i to 0"): it maps ⁱr_iP to ⁰r_0P. Its transpose maps back; used as ⁱA_0 it does not.
+    """
+    from lab.sim import Sim
+
+    body = Sim("""<mujoco><worldbody><body name="Bi"><joint axis="0 0 1"/><geom size="0.1"/>
+      <site name="Bi"/><site name="P" pos="0.3 0.1 0.05"/></body></worldbody></mujoco>""")
+    D_0i, D_0P = body.site_poses(["Bi", "P"], q=[theta_1])
+    r_iP, r_0P = np.array([0.3, 0.1, 0.05]), D_0P[:3, 3]
+    c, s = np.cos(theta_1), np.sin(theta_1)
+    printed = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    np.testing.assert_allclose(printed, D_0i[:3, :3], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(printed @ r_iP, r_0P, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(printed.T @ r_0P, r_iP, rtol=0, atol=1e-12)
+    assert np.abs(printed @ r_0P - r_iP).max() > 0.1
+    np.testing.assert_allclose(rot_z(theta_1), printed, rtol=0, atol=1e-15)
+
+
 @pytest.mark.parametrize("fn", [rot_x, rot_y, rot_z])
 def test_elementary_rotation_batch_shapes(fn):
     """Property: scalars give (3, 3), shape S gives S + (3, 3), each entry equal to the scalar
@@ -240,14 +280,14 @@ def test_check_rotation_matrix_name_and_tol():
 
 
 # ---------------------------------------------------------------------------------------------
-# Z-X-Z Euler angles: the matrix (erratum 3)
+# Z-X-Z Euler angles: the matrix (errata entry 3)
 # ---------------------------------------------------------------------------------------------
 
 
 @FAST
 @given(psi=any_angle, theta=any_angle, phi=any_angle)
 def test_zxz_printed_matrix_is_the_transpose(psi, theta, phi):
-    """Erratum 3. Oracle: the lecture's printed Z-X-Z matrix, copied literally.
+    """Errata entry 3. Oracle: the lecture's printed Z-X-Z matrix, copied literally.
 
     It equals matrix_from_euler_zxz(ψ, ϑ, φ)ᵀ = ᴷA_I, and equals the printed product
     A_z(φ) A_x(ϑ) A_z(ψ) only when the elementary matrices are read passively (transposed).
@@ -259,7 +299,8 @@ def test_zxz_printed_matrix_is_the_transpose(psi, theta, phi):
 
 
 def test_zxz_printed_matrix_is_not_IAK():
-    """Erratum 3 pinned: in general the printed matrix is neither ᴵA_K nor the active product."""
+    """Errata entry 3 pinned: in general the printed matrix is neither ᴵA_K nor the active
+    product."""
     psi, theta, phi = 0.3, 0.8, 1.1
     printed = lecture_zxz_printed(psi, theta, phi)
     assert np.abs(printed - matrix_from_euler_zxz(psi, theta, phi)).max() > 0.1
@@ -363,7 +404,7 @@ def test_euler_matches_textbook_formulas_away_from_singularity(psi, theta, phi):
 @FAST
 @given(psi=angle, theta=st.sampled_from([0.0, PI]), phi=angle)
 def test_euler_at_singularity(psi, theta, phi):
-    """Lecture "특이점" (+ erratum 4: ϑ = π too). Only ψ + φ (ϑ = 0) or ψ − φ (ϑ = π) is fixed.
+    """Lecture "특이점" (+ errata entry 4: ϑ = π too). Only ψ + φ (ϑ = 0) or ψ − φ (ϑ = π) is fixed.
 
     Oracle: the documented rule φ = 0, ψ = the whole angle; result in range, reproduces R,
     and one SingularityWarning is emitted.
@@ -406,14 +447,14 @@ def test_euler_within_tol_of_singularity():
 
 
 # ---------------------------------------------------------------------------------------------
-# Cardan X-Y-Z angles (erratum 5)
+# Cardan X-Y-Z angles (errata entry 5)
 # ---------------------------------------------------------------------------------------------
 
 
 @FAST
 @given(alpha=any_angle, beta=any_angle, gamma=any_angle)
 def test_cardan_printed_product_is_passive(alpha, beta, gamma):
-    """Erratum 5. Oracle: the printed "ᴷA_I = A_z(γ) A_y(β) A_x(α)" with passive (transposed)
+    """Errata entry 5. Oracle: the printed "ᴷA_I = A_z(γ) A_y(β) A_x(α)" with passive (transposed)
     lecture matrices equals matrix_from_cardan_xyzᵀ; ᴵA_K = A_x(α) A_y(β) A_z(γ) (active)."""
     A_IK = matrix_from_cardan_xyz(alpha, beta, gamma)
     passive = lecture_A_z(gamma).T @ lecture_A_y(beta).T @ lecture_A_x(alpha).T
@@ -423,7 +464,8 @@ def test_cardan_printed_product_is_passive(alpha, beta, gamma):
 
 
 def test_cardan_printed_product_read_actively_is_wrong():
-    """Erratum 5 pinned: read with active matrices, the printed product is neither ᴷA_I nor ᴵA_K."""
+    """Errata entry 5 pinned: read with active matrices, the printed product is neither ᴷA_I
+    nor ᴵA_K."""
     alpha, beta, gamma = 0.3, 0.8, 1.1
     A_IK = matrix_from_cardan_xyz(alpha, beta, gamma)
     printed_active = lecture_A_z(gamma) @ lecture_A_y(beta) @ lecture_A_x(alpha)
@@ -500,7 +542,7 @@ def test_cardan_matches_textbook_formulas_away_from_singularity(alpha, beta, gam
 @FAST
 @given(alpha=angle, beta=st.sampled_from([PI / 2, -PI / 2]), gamma=angle)
 def test_cardan_at_singularity(alpha, beta, gamma):
-    """Erratum 5: at β = ±π/2 only α + γ (β = π/2) or α − γ (β = −π/2) is fixed.
+    """Errata entry 5: at β = ±π/2 only α + γ (β = π/2) or α − γ (β = −π/2) is fixed.
 
     Oracle: the documented rule γ = 0, α = the whole angle; in range, reproduces R, warns once.
     """
@@ -529,14 +571,14 @@ def test_cardan_singular_batch_warns_once_with_count():
 
 
 # ---------------------------------------------------------------------------------------------
-# Euler-rate map (erratum 4)
+# Euler-rate map (errata entry 4)
 # ---------------------------------------------------------------------------------------------
 
 
 @FAST
 @given(psi=angle, theta=theta_regular, phi=angle, omega=vec3)
 def test_euler_rates_are_the_lecture_matrix_reordered(psi, theta, phi, omega):
-    """Erratum 4. Oracle: the lecture's printed rate matrix (rows φ̇, ϑ̇, ψ̇), copied literally.
+    """Errata entry 4. Oracle: the lecture's printed rate matrix (rows φ̇, ϑ̇, ψ̇), copied literally.
 
     euler_zxz_rate_matrix is that matrix; euler_zxz_rates returns its product with ω_K reversed
     into the angle order (ψ̇, ϑ̇, φ̇).
@@ -553,7 +595,7 @@ def test_euler_rates_are_the_lecture_matrix_reordered(psi, theta, phi, omega):
 
 
 def test_euler_rates_order_is_pinned():
-    """Erratum 4 pinned: the first rate returned is ψ̇ = (sφ ω_x + cφ ω_y)/sϑ, not the lecture's
+    """Errata entry 4 pinned: the first rate returned is ψ̇ = (sφ ω_x + cφ ω_y)/sϑ, not the lecture's
     first row φ̇ (for this generic case they differ)."""
     angles, omega = [0.2, 0.9, 0.4], np.array([0.3, -0.5, 0.8])
     L = lecture_rate_matrix(0.9, 0.4)
@@ -589,7 +631,8 @@ def test_euler_rates_recover_finite_difference_rates(psi, theta, phi, rates):
 
 
 def test_euler_rates_take_body_not_world_omega():
-    """Erratum 4 pinned: with the world-frame ω (vee(Ṙ Rᵀ)) the lecture's map gives wrong rates."""
+    """Errata entry 4 pinned: with the world-frame ω (vee(Ṙ Rᵀ)) the lecture's map gives wrong
+    rates."""
     angles, rates = np.array([0.7, 1.1, -0.4]), np.array([0.5, -0.3, 0.9])
     omega_body, omega_world = body_omega_fd(matrix_from_euler_zxz, angles, rates)
     np.testing.assert_allclose(euler_zxz_rates(angles, omega_body), rates, atol=1e-8)
@@ -627,6 +670,41 @@ def test_euler_rates_grow_like_one_over_sin_theta(near, sign):
     assert abs(rates[0]) > 1e7
 
 
+@pytest.mark.parametrize("theta_min", [0.1, 0.01, 0.001])
+def test_errata_entry_10_euler_rates_diverge_while_omega_stays_constant(theta_min):
+    """Errata entry 10: near ϑ = 0 the *Euler-angle* rates diverge, not the angular velocity.
+
+    Oracle: central differences of the closed-form motion ᴵA_K(t) = A_y(ϑ_min) A_x(t), which
+    turns about the body x axis at 1 rad/s and passes ϑ_min from I_z at t = 0. Its body ω
+    (vee(Rᵀ Ṙ)) is (1, 0, 0) at every t, so the angular acceleration is 0; the angles read off
+    R(t) change at the rates euler_zxz_rates gives, whose |ψ̇| peaks at exactly 1/sin ϑ_min.
+    """
+    t = np.linspace(-1.0, 1.0, 2001)
+    A = lecture_A_y(theta_min)
+
+    def motion(dt):
+        return np.array([A @ lecture_A_x(tk + dt) for tk in t])
+
+    # ω changes on no time scale: h = 1e-5 s, truncation ~h²/6, rounding ~ε/h, so atol 1e-9
+    R, h = motion(0.0), 1e-5
+    omega = np.array([vee(Rk.T @ (Rp - Rm) / (2 * h))
+                      for Rk, Rp, Rm in zip(R, motion(h), motion(-h), strict=True)])
+    np.testing.assert_allclose(omega, np.broadcast_to([1.0, 0.0, 0.0], omega.shape), atol=1e-9)
+
+    # ψ̇ changes on the time scale ϑ_min: h = ϑ_min/100, relative truncation ~(h/ϑ_min)²/6
+    h = theta_min / 100
+    R_plus, R_minus = motion(h), motion(-h)
+    angles = euler_zxz_from_matrix(R)
+    rates = euler_zxz_rates(angles, [1.0, 0.0, 0.0])
+    fd = angle_diff(euler_zxz_from_matrix(R_plus), euler_zxz_from_matrix(R_minus)) / (2 * h)
+    peak = np.abs(rates[:, 0]).max()
+    np.testing.assert_allclose(fd, rates, rtol=0, atol=1e-3 * peak)
+    assert abs(angles[:, 1].min() - theta_min) < 1e-12
+    assert peak * np.sin(theta_min) == pytest.approx(1.0, abs=1e-9)
+    lecture = np.array([lecture_rate_matrix(a[1], a[2]) @ [1.0, 0.0, 0.0] for a in angles])
+    np.testing.assert_allclose(rates, lecture[:, ::-1], rtol=0, atol=1e-12 * peak)
+
+
 def test_euler_rates_singular_message():
     """Lecture singularity at ϑ = 0, exact message from the docs."""
     msg = (r"^euler_zxz_rates: ϑ \(theta\) = 0\.0 rad is singular \(\|sin ϑ\| = 0 < tol = 1e-09\): "
@@ -637,7 +715,7 @@ def test_euler_rates_singular_message():
 
 @pytest.mark.parametrize("theta", [0.0, PI, -PI, 2 * PI, 1e-10, PI - 1e-10])
 def test_euler_rates_singular_at_zero_and_pi(theta):
-    """Erratum 4: singular wherever sin ϑ = 0 (ϑ = 0 and ϑ = π); SingularityError is a
+    """Errata entry 4: singular wherever sin ϑ = 0 (ϑ = 0 and ϑ = π); SingularityError is a
     ValueError and names theta and its value."""
     with pytest.raises(SingularityError, match=rf"ϑ \(theta\) = {theta!r} rad is singular"):
         euler_zxz_rates([0.3, theta, 0.2], [1.0, 2.0, 3.0])
@@ -742,7 +820,7 @@ def test_cardan_rates_grow_like_one_over_cos_beta(sign):
 
 @pytest.mark.parametrize("beta", [PI / 2, -PI / 2, 3 * PI / 2, PI / 2 + 1e-10])
 def test_cardan_rates_singular_at_plus_minus_half_pi(beta):
-    """Erratum 5: singular at cos β = 0; SingularityError (a ValueError) names beta and its
+    """Errata entry 5: singular at cos β = 0; SingularityError (a ValueError) names beta and its
     value."""
     with pytest.raises(SingularityError, match=rf"^cardan_xyz_rates: β \(beta\) = {beta!r} rad"):
         cardan_xyz_rates([0.3, beta, 0.2], [1.0, 2.0, 3.0])

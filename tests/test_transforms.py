@@ -61,7 +61,7 @@ BAD_VALUES = [np.nan, np.inf, -np.inf]
 @given(q=quaternion, r=vec3)
 def test_homogeneous_layout_is_lecture_block_matrix(q, r):
     """Oracle: the lecture's ʲD_i = [[ʲA_i, ʲr_ji], [0 0 0 1]] with the bottom row exactly
-    [0, 0, 0, 1] (erratum 7: the printed "[0 1 0]" is debris)."""
+    [0, 0, 0, 1] (errata entry 7: the printed "[0 1 0]" is debris)."""
     A = quaternion_matrix(q)
     D = homogeneous(A, r)
     assert D.shape == (4, 4)
@@ -427,7 +427,7 @@ def test_check_transform_accepts_batches_and_integer_identity():
 
 
 def test_check_transform_rejects_the_lectures_garbled_bottom_row():
-    """Oracle: erratum 7. The lecture's display shows the bottom row as "[0 1 0] 1", i.e.
+    """Oracle: errata entry 7. The lecture's display shows the bottom row as "[0 1 0] 1", i.e.
     [0 1 0 1]; that is not a homogeneous transform → ValueError mentioning 'bottom row'."""
     D = np.eye(4)
     D[3] = [0.0, 1.0, 0.0, 1.0]

@@ -276,10 +276,10 @@ def _rot(axis: str):
 
 
 _TRANSPOSE_EULER = ("your matrix is the transpose of ᴵA_K: it is ᴷA_I, the matrix the lecture "
-                    "prints (erratum 3); return ᴵA_K = A_z(ψ) A_x(ϑ) A_z(φ), whose columns are "
-                    "K's axes in I")
+                    "prints (notebooks/errata.md#e3); return ᴵA_K = A_z(ψ) A_x(ϑ) A_z(φ), "
+                    "whose columns are K's axes in I")
 _TRANSPOSE_CARDAN = ("your matrix is the transpose of ᴵA_K: it is ᴷA_I, the lecture's passive "
-                     "form (erratum 5); return ᴵA_K = A_x(α) A_y(β) A_z(γ)")
+                     "form (notebooks/errata.md#e5); return ᴵA_K = A_x(α) A_y(β) A_z(γ)")
 
 
 def _euler_matrix(args, got, expected):
@@ -314,8 +314,8 @@ def _euler_from_matrix(args, got, expected):
         return None
     checks = [
         ("your angles reproduce Rᵀ, not R: you read them off the transpose (ᴷA_I, the matrix "
-         "the lecture prints, erratum 3); read them off ᴵA_K = A_z(ψ) A_x(ϑ) A_z(φ), whose third "
-         "column is (sψ sϑ, −cψ sϑ, cϑ)", lambda: _product("ZXZ", got), R.T),
+         "the lecture prints, notebooks/errata.md#e3); read them off ᴵA_K = A_z(ψ) A_x(ϑ) "
+         "A_z(φ), whose third column is (sψ sϑ, −cψ sϑ, cϑ)", lambda: _product("ZXZ", got), R.T),
         ("you returned the angles in the reverse order (φ, ϑ, ψ): return (ψ, ϑ, φ)",
          lambda: _product("ZXZ", got[::-1]), R),
         ("you returned degrees: return the angles in radians",
@@ -349,10 +349,11 @@ def _euler_rates(args, got, expected):
     M = euler_zxz_rate_matrix(angles)          # the lecture's matrix: rows (φ̇, ϑ̇, ψ̇)
     candidates = [
         ("You returned the rates in the reverse order (φ̇, ϑ̇, ψ̇), the row order of the "
-         "lecture's matrix (erratum 4): return them in the order of the angles, (ψ̇, ϑ̇, φ̇).",
+         "lecture's matrix (notebooks/errata.md#e4): return them in the order of the angles, "
+         "(ψ̇, ϑ̇, φ̇).",
          lambda: expected[::-1]),
         ("Your rates are those for ω expressed in the inertial frame I: ω_body is expressed in "
-         "the body frame K (erratum 4).",
+         "the body frame K (notebooks/errata.md#e4).",
          lambda: _rates_for(angles, A_IK.T @ omega)),
         ("Your rates use the transpose of the lecture's rate matrix.",
          lambda: (M.T @ omega)[::-1]),
@@ -567,7 +568,7 @@ def _rrr_tool(args, got, expected):
 
     right = np.array([l3, 0.0, 0.0])
     missing = ("the tool offset is missing: you returned ⁰r_03, the origin of B_3, which does not "
-               "move with q_3 (erratum 9); P sits at ³r_3P = (l3, 0, 0) in B_3, so "
+               "move with q_3 (notebooks/errata.md#e9); P sits at ³r_3P = (l3, 0, 0) in B_3, so "
                "⁰r_0P = ⁰r_03 + ⁰A_3 ³r_3P")
     tool_mistakes = [
         (missing, lambda F: F[3, :3, 3]),

@@ -16,16 +16,28 @@ never loaded; a hidden check keeps its fixtures in its own file), no cache provi
 autoloading, and an isolated interpreter (``python -I``: neither the working directory nor
 ``PYTHONPATH`` on ``sys.path``; the lab is found as installed in the environment).
 
+Which exercises (:func:`choose_exercises`): the ones asked for (``--exercise``); else the ones
+the notebook records in its metadata (``release`` writes ``{"kinematics_lab": {"exercise": N}}``);
+else, for a ``.py`` or a notebook without that record, the ones it *defines*: the exercises all
+of whose functions it defines (the functions an exercise's checks call, read off the check files
+by :func:`exercise_functions`), else those of which it defines some, else all. The result says
+which, and why (:attr:`GradeResult.selection`).
+
 :func:`grade_class` grades many files in parallel (threads, each waiting on its own
 subprocesses). The reports, Gradescope's ``results.json`` and the gradebook are in
 :mod:`lab.grading.report`.
+
+Every ``OSError`` of the grader's own work becomes a :class:`GraderError` naming what it was
+doing and the path that failed (:func:`_doing`), never a generic message.
 """
 
 from __future__ import annotations
 
+import ast
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import stat
@@ -73,15 +85,24 @@ class GraderError(RuntimeError):
     the operation and the path."""
 
 
+def os_error_text(what: str, exc: OSError, path=None) -> str:
+    """``"the grader could not WHAT 'PATH': REASON"``, naming the file the system call failed
+    on (``exc.filename``) when it is not ``path`` itself, e.g. a temporary file beside it."""
+    why = exc.strerror or str(exc) or type(exc).__name__
+    failed = [str(f) for f in (exc.filename, exc.filename2) if f is not None and str(f)]
+    head = f"the grader could not {what}" + (f" {str(path)!r}" if path is not None else "")
+    others = [f for f in failed if path is None or f != str(path)]
+    return head + (f" ({', '.join(map(repr, others))})" if others else "") + f": {why}"
+
+
 @contextmanager
-def _doing(what: str, path) -> Iterator[None]:
-    """Turn an ``OSError`` of the grader's own file operations into a :class:`GraderError`
-    that says ``what`` it was doing with ``path``."""
+def _doing(what: str, path=None) -> Iterator[None]:
+    """Turn an ``OSError`` of the grader's own work into a :class:`GraderError` that says
+    ``what`` it was doing with ``path`` and which file failed (:func:`os_error_text`)."""
     try:
         yield
     except OSError as exc:
-        why = exc.strerror or str(exc) or type(exc).__name__
-        raise GraderError(f"the grader could not {what} {str(path)!r}: {why}") from exc
+        raise GraderError(os_error_text(what, exc, path)) from exc
 
 
 @dataclass(frozen=True)
@@ -110,7 +131,10 @@ class GradeResult:
     """The grade of one submission: the checks' results and what the grader dropped.
 
     ``error`` is set when the grading itself failed (the check run died or timed out, or the
-    file could not be read in a class run); the checks then all score 0.
+    file could not be read in a class run); the checks then all score 0. ``exercises``: the
+    exercises graded (None: all); ``selection``: why those (see :func:`choose_exercises`);
+    ``broken``: the submission's cells that do not parse
+    (:class:`lab.grading.source.BrokenCell`), the report names them first.
     """
 
     submission: Path
@@ -118,6 +142,9 @@ class GradeResult:
     dropped: tuple[str, ...] = ()
     execution_time: float = 0.0
     error: str | None = None
+    exercises: tuple[int, ...] | None = None
+    selection: str = ""
+    broken: tuple = ()
     #: The sandbox probe's result for this run (:class:`lab.grading.probe.ProbeResult`), when
     #: one was made (``python -m lab grade`` always makes one); the report states it.
     isolation: object | None = None
@@ -229,12 +256,214 @@ def _reason(output: str, limit: int = 2000) -> str:
     return text if len(text) <= limit else text[:limit] + " …"
 
 
+# ---------------------------------------------------------------------------- which exercises
+
+_EXERCISE_FILE = re.compile(r"test_ex(\d+)_")
+#: The largest check file read when looking for the functions its checks call.
+_MAX_CHECK_FILE = 1024 * 1024
+
+
+def _marked_exercise(node) -> int | None:
+    """N of ``pytest.mark.exercise(N)`` (a decorator, or a ``pytestmark`` value or list)."""
+    items = node.elts if isinstance(node, ast.List | ast.Tuple) else [node]
+    for item in items:
+        if (isinstance(item, ast.Call) and isinstance(item.func, ast.Attribute)
+                and item.func.attr == "exercise" and len(item.args) == 1
+                and isinstance(item.args[0], ast.Constant)
+                and type(item.args[0].value) is int):
+            return item.args[0].value
+    return None
+
+
+def _pytestmark(body: list[ast.stmt]) -> int | None:
+    for node in body:
+        if (isinstance(node, ast.Assign) and any(isinstance(t, ast.Name) and t.id == "pytestmark"
+                                                 for t in node.targets)):
+            found = _marked_exercise(node.value)
+            if found is not None:
+                return found
+    return None
+
+
+def _strings(node, constants: dict[str, tuple[str, ...]], bound: dict[str, tuple[str, ...]]
+             ) -> tuple[str, ...]:
+    """The identifier strings ``node`` stands for: a literal, a name bound by a ``for`` over
+    literals, or a module constant (a tuple, list or dict of literals: its keys)."""
+    if isinstance(node, ast.Constant) and isinstance(node.value, str):
+        return (node.value,) if node.value.isidentifier() else ()
+    if isinstance(node, ast.Name):
+        return bound.get(node.id) or constants.get(node.id) or ()
+    if isinstance(node, ast.Tuple | ast.List | ast.Set):
+        return tuple(x for e in node.elts for x in _strings(e, constants, {}))
+    if isinstance(node, ast.Dict):
+        return tuple(x for k in node.keys if k is not None for x in _strings(k, constants, {}))
+    return ()
+
+
+def _called(test: ast.AST, helpers: dict[str, int], constants: dict[str, tuple[str, ...]]
+            ) -> set[str]:
+    """The functions of the student's a check calls: ``<x>.call("name", …)``, ``func="name"``
+    and ``helper(…, "name", …)`` for a helper whose parameter ``func`` takes it."""
+    bound: dict[str, tuple[str, ...]] = {}
+    for node in ast.walk(test):
+        if isinstance(node, ast.For | ast.comprehension) and isinstance(node.target, ast.Name):
+            found = _strings(node.iter, constants, {})
+            if found:
+                bound[node.target.id] = found
+    names: set[str] = set()
+    for node in ast.walk(test):
+        if not isinstance(node, ast.Call):
+            continue
+        callee = node.func
+        name = callee.attr if isinstance(callee, ast.Attribute) else getattr(callee, "id", None)
+        if isinstance(callee, ast.Attribute) and callee.attr == "call" and node.args:
+            names.update(_strings(node.args[0], constants, bound))
+        elif name in helpers and len(node.args) > helpers[name]:
+            names.update(_strings(node.args[helpers[name]], constants, bound))
+        for kw in node.keywords:
+            if kw.arg == "func":
+                names.update(_strings(kw.value, constants, bound))
+    return names
+
+
+def exercise_functions(*folders) -> dict[int, frozenset[str]]:
+    """{exercise: the student's functions its checks call}, read off the check files
+    (``test_*.py``) in ``folders`` without importing them.
+
+    A check's exercise is its ``@pytest.mark.exercise(N)``, its class's or module's
+    ``pytestmark``, or the ``N`` of its file ``test_ex<N>_*.py`` (as the plugin decides). The
+    functions are the string literals it passes to ``student.call("name", …)``, as
+    ``func="name"``, or as the ``func`` argument of a helper defined in those folders
+    (``check_value(cases, "rot_x", …)``), also through a ``for`` loop over literals or a module
+    constant. An exercise whose checks call nothing this finds maps to an empty set (its
+    functions cannot be told). A file that cannot be read or parsed is skipped.
+    """
+    trees: dict[Path, ast.Module] = {}
+    for folder in folders:
+        if folder is None or not Path(folder).is_dir():
+            continue
+        for path in sorted(Path(folder).rglob("*.py")):
+            try:
+                if path.is_symlink() or path.stat().st_size > _MAX_CHECK_FILE:
+                    continue
+                trees[path] = ast.parse(path.read_text(encoding="utf-8"))
+            except (OSError, SyntaxError, ValueError, RecursionError, MemoryError):
+                continue
+    helpers: dict[str, int] = {}
+    for tree in trees.values():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                params = [a.arg for a in node.args.posonlyargs + node.args.args]
+                if "func" in params and not node.name.startswith("test"):
+                    helpers[node.name] = params.index("func")
+    out: dict[int, set[str]] = {}
+    for path, tree in trees.items():
+        if not (path.name.startswith("test_") or path.stem.endswith("_test")):
+            continue
+        constants = {t.id: _strings(node.value, {}, {}) for node in tree.body
+                     if isinstance(node, ast.Assign) for t in node.targets
+                     if isinstance(t, ast.Name)}
+        by_name = _EXERCISE_FILE.match(path.name)
+        default = _pytestmark(tree.body)
+        if default is None and by_name:
+            default = int(by_name.group(1))
+        tests: list[tuple[ast.AST, int | None]] = []
+        for node in tree.body:
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef) \
+                    and node.name.startswith("test"):
+                tests.append((node, _first_mark(node.decorator_list, default)))
+            elif isinstance(node, ast.ClassDef) and node.name.startswith("Test"):
+                own = _first_mark(node.decorator_list, _pytestmark(node.body))
+                own = default if own is None else own
+                tests += [(m, _first_mark(m.decorator_list, own)) for m in node.body
+                          if isinstance(m, ast.FunctionDef | ast.AsyncFunctionDef)
+                          and m.name.startswith("test")]
+        local = {node.name: node for node in tree.body
+                 if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef)}
+        for test, exercise in tests:
+            if exercise is not None:
+                names = out.setdefault(exercise, set())
+                for body in _reachable(test, local):
+                    names.update(_called(body, helpers, constants))
+    return {n: frozenset(names) for n, names in sorted(out.items())}
+
+
+def _reachable(test: ast.AST, local: dict[str, ast.AST]) -> list[ast.AST]:
+    """``test`` and the module's functions it calls, directly or through each other."""
+    seen, todo, out = set(), [test], []
+    while todo:
+        node = todo.pop()
+        out.append(node)
+        for call in ast.walk(node):
+            if isinstance(call, ast.Call) and isinstance(call.func, ast.Name) \
+                    and call.func.id in local and call.func.id not in seen:
+                seen.add(call.func.id)
+                todo.append(local[call.func.id])
+    return out
+
+
+def _first_mark(decorators: list[ast.expr], default: int | None) -> int | None:
+    for dec in decorators:
+        found = _marked_exercise(dec)
+        if found is not None:
+            return found
+    return default
+
+
+def _numbers(exercises) -> str:
+    items = list(exercises)
+    word = "exercise" if len(items) == 1 else "exercises"
+    return f"{word} {', '.join(map(str, items))}"
+
+
+def choose_exercises(submission, table: dict[int, frozenset[str]],
+                     requested: Iterable[int] | None = None
+                     ) -> tuple[tuple[int, ...] | None, str, bool]:
+    """Which exercises to grade ``submission`` (a :class:`~lab.grading.source.Submission`) on.
+
+    Returns (the exercises, None for all; why, in words; whether the choice came from the
+    submission's own record). In order: ``requested`` (``--exercise``); the exercises the
+    notebook records in its metadata; else the exercises of ``table``
+    (:func:`exercise_functions`) all of whose functions the submission defines; else those of
+    which it defines at least one; else all (what it is for cannot be told). A function counts
+    as defined also when it stands in a cell that does not parse (the student wrote it; the
+    report says why it is missing). An exercise whose functions cannot be told (an empty set)
+    is graded only in the last case.
+    """
+    if requested is not None:
+        chosen = tuple(sorted(set(requested)))
+        if not chosen:
+            return None, "every exercise, as asked", False
+        return chosen, f"{_numbers(chosen)}, as asked (--exercise)", False
+    recorded = getattr(submission, "exercises", None)
+    if recorded:
+        return (tuple(recorded), f"{_numbers(recorded)}, as the notebook records in its "
+                f"metadata (kinematics_lab.exercise)", True)
+    note = getattr(submission, "exercises_note", None)
+    defined = set(getattr(submission, "functions", ()))  # and those of cells that do not parse
+    defined.update(f for b in getattr(submission, "broken", ()) for f in b.defines)
+    known = {n: names for n, names in table.items() if names}
+    complete = tuple(n for n, names in known.items() if names <= defined)
+    some = tuple(n for n, names in known.items() if names & defined)
+    prefix = f"{note}; " if note else ""
+    if complete:
+        return complete, (f"{_numbers(complete)}: {prefix}the submission defines every "
+                          f"function of {'it' if len(complete) == 1 else 'each'}"), False
+    if some:
+        return some, (f"{_numbers(some)}: {prefix}the submission defines some of "
+                      f"{'its' if len(some) == 1 else 'their'} functions"), False
+    return None, (f"every exercise: {prefix}the submission defines none of the exercises' "
+                  f"functions"), False
+
+
 def grade(submission_path, exercises: Iterable[int] | None = None, include_hidden: bool = True,
           hidden_dir=None, limits=None, *, checks_dir=None,
           timeout: float = DEFAULT_TIMEOUT) -> GradeResult:
     """Grade one submission (a notebook or a ``.py``) against the exercise checks.
 
-    ``exercises``: only the checks of these exercises. ``include_hidden=False`` leaves out the
+    ``exercises``: only the checks of these exercises; None: the exercises the submission is
+    for (:func:`choose_exercises`: recorded in the notebook, else those it defines, else all;
+    :attr:`GradeResult.selection` says which). ``include_hidden=False`` leaves out the
     hidden checks (those of ``hidden_dir`` and those marked ``hidden``). ``hidden_dir``: a
     folder of instructor check files, collected too. ``limits``: the student process's
     :class:`~lab.grading.sandbox.Limits` (default: the sandbox's defaults). ``checks_dir``
@@ -255,11 +484,14 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
     except OSError as exc:
         raise ValueError(f"cannot read the submission {str(path)!r}: {exc}") from None
     dropped = tuple(str(s) for s in getattr(submission, "dropped", ()))
+    broken = tuple(getattr(submission, "broken", ()))
     checks = _check_dir(checks_dir if checks_dir is not None else CHECKS_DIR, "checks folder")
     hidden = None
     if hidden_dir is not None and include_hidden:
         hidden = _check_dir(hidden_dir, "hidden checks folder")
-    exercises = sorted(set(exercises)) if exercises is not None else None
+    table = exercise_functions(checks, hidden) if exercises is None else {}
+    chosen, selection, recorded = choose_exercises(submission, table, exercises)
+    exercises = list(chosen) if chosen is not None else None
     limits_json = _limits_json(limits)
 
     with _run_dir() as run_dir:
@@ -283,6 +515,10 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
                              f"{_tail(output)}")
         if returncode == 5:
             which = (f" for exercise {', '.join(map(str, exercises))}" if exercises else "")
+            if recorded:  # the student's notebook names an exercise this grader has no check of
+                raise ValueError(f"{path.name} records {_numbers(exercises)} in its metadata "
+                                 f"(kinematics_lab.exercise), and there is no check for it; "
+                                 f"grade it with --exercise N")
             raise ChecksError(f"there is no check{which} in {str(checks)!r}"
                              + (f" or {str(hidden)!r}" if hidden else ""))
         if error is None and returncode not in (0, 1):
@@ -299,8 +535,14 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
             results = _parse_results(data, error)
         except (KeyError, TypeError, ValueError) as exc:
             results, error = [], error or f"the check run left malformed results ({exc!r})"
+    if exercises:
+        without = [n for n in exercises if n not in {c.exercise for c in results}]
+        if without and results:
+            selection += f" ({_numbers(without)} {'has' if len(without) == 1 else 'have'} no check)"
     return GradeResult(submission=path, checks=results, dropped=dropped,
-                       execution_time=time.monotonic() - start, error=error)
+                       execution_time=time.monotonic() - start, error=error,
+                       exercises=tuple(exercises) if exercises else None, selection=selection,
+                       broken=broken)
 
 
 @contextmanager
@@ -456,8 +698,9 @@ def verify_isolation(official: bool, siblings: Sequence[Path] = (), *, hidden_di
 
     if limits is not None and not isinstance(limits, Limits):
         limits = Limits(**limits)
-    result = run_probe(checks_dir if checks_dir is not None else CHECKS_DIR,
-                       hidden_dir if include_hidden else None, siblings, limits)
+    with _doing("run the sandbox's isolation probe"):
+        result = run_probe(checks_dir if checks_dir is not None else CHECKS_DIR,
+                           hidden_dir if include_hidden else None, siblings, limits)
     if official and not result.isolated:
         raise IsolationError(result.refusal())
     return result
@@ -488,7 +731,9 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
     """
     target = Path(submission)
     csv_out = [Path(csv_path)] if csv_path else []
-    if target.is_dir():
+    with _doing("look at the submission", target):
+        is_dir = target.is_dir()
+    if is_dir:
         paths = submissions_in(target)
         folder = Path(json_path) if json_path else None
         json_out = {p: folder / f"{report.student_name(p, paths)}.json" for p in paths} \
@@ -500,11 +745,14 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
                    for r in grade_class(paths, jobs=jobs, **options)]
         seconds = time.monotonic() - start
         if csv_path:
-            report.write_text_atomic(report.gradebook_csv(results), csv_path)
+            with _doing("write the gradebook", csv_path):
+                report.write_text_atomic(report.gradebook_csv(results), csv_path)
         if folder:
-            folder.mkdir(parents=True, exist_ok=True)
+            with _doing("create the results folder", folder):
+                folder.mkdir(parents=True, exist_ok=True)
             for r, path in zip(results, paths, strict=True):
-                report.write_json_atomic(r.to_gradescope(), json_out[path])
+                with _doing("write the results file", json_out[path]):
+                    report.write_json_atomic(r.to_gradescope(), json_out[path])
         text = report.format_class_summary(results, seconds, jobs)
         return text, all(r.error is None for r in results)
     json_out = []
@@ -512,7 +760,9 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
         out = Path(json_path)
         json_out = [out / f"{target.stem}.json" if out.is_dir() else out]
     for out in json_out + csv_out:
-        if out.exists() and target.exists() and os.path.samefile(out, target):
+        with _doing("compare the output with the submission", out):
+            same = out.exists() and target.exists() and os.path.samefile(out, target)
+        if same:
             raise ValueError(f"the output {str(out)!r} is the submission itself; give another "
                              f"path")
     _remove_stale(json_out + csv_out)
@@ -520,7 +770,9 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
     isolation = verify_isolation(official, **options)
     result = replace(grade(target, **options), isolation=isolation)
     for out in json_out:
-        report.write_json_atomic(result.to_gradescope(), out)
+        with _doing("write the results file", out):
+            report.write_json_atomic(result.to_gradescope(), out)
     if csv_path:
-        report.write_text_atomic(report.gradebook_csv([result]), csv_path)
+        with _doing("write the gradebook", csv_path):
+            report.write_text_atomic(report.gradebook_csv([result]), csv_path)
     return result.format(), result.full_marks

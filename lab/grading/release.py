@@ -1,4 +1,4 @@
-"""The student version of the exercise notebooks: every solution block replaced by a stub.
+"""The student versions of the exercise notebooks, and the student pack.
 
 The instructor versions live in ``notebooks/exercises/``. In their code cells each solution is a
 block of lines between two marker lines, inside the function it implements::
@@ -16,12 +16,41 @@ markers included, becomes one line at the block's indentation,
 execution counts; the notebook's metadata keeps only ``kernelspec`` and ``language_info`` and
 each cell's metadata loses what a run leaves behind (``execution``, ``ExecuteTime``,
 ``collapsed``, ``scrolled``). Everything else (markdown, the other code cells, cell ids) is
-unchanged.
+unchanged. The notebook records the exercise it is for, from its file name ``ex<N>_*.ipynb``:
+``metadata["kinematics_lab"] = {"exercise": N}`` (what ``grade`` reads when it is given no
+``--exercise``).
 
 Errors (``ValueError``, naming the notebook and the cell): a marker without its partner, a
 nested BEGIN, a marker line that is not exactly a marker comment, a block outside a function, a
 cell that does not parse as Python before or after the replacement; an output folder inside the
 source folder is refused. Nothing is written unless every notebook releases cleanly.
+
+Every file written here is mode 0644 and every folder created for it 0755, whatever the umask:
+each file is written to a temporary file beside it and renamed into place.
+
+The student pack
+----------------
+:func:`pack` (``python -m lab release --pack DIR [--zip]``) writes a folder that a student uses
+without the repository, and optionally a zip of it (``DIR.zip``, holding ``DIR/``)::
+
+    DIR/
+      README.md                          for students, in Korean: Jupyter, Colab, grading
+      errata.md                          the lab's errata page, notebooks/errata.md (if present)
+      01_rotations.ipynb ...             the lecture notebooks, notebooks/0*.ipynb, outputs stripped
+      exercises/ex1_rotations.ipynb ...  the student versions, as release writes them
+      kinematics_lab-<version>-py3-none-any.whl   the lab, built from the source checkout
+
+The layout mirrors ``notebooks/``, so the notebooks' relative links (``errata.md`` from a lecture
+notebook, ``../errata.md`` from an exercise) resolve in the repository and in the pack alike.
+Every notebook of the pack starts (before its first code cell) with :func:`setup_cell`: when
+``import lab`` fails, it installs the wheel found beside the notebook or one folder up with
+``%pip install``; otherwise it does nothing. It is one top-level ``try`` statement and imports
+nothing at the top level, so the grader, which keeps only imports, definitions and constants,
+drops it as one statement and runs none of it. The cell is tagged :data:`SETUP_TAG`.
+
+The wheel is built with ``python -m pip wheel --no-deps`` from a copy of the checkout (the
+folder holding ``pyproject.toml`` above the ``lab`` package), so the build leaves nothing in
+the source tree; a lab installed without its checkout cannot build a pack and says so.
 """
 
 from __future__ import annotations
@@ -29,29 +58,51 @@ from __future__ import annotations
 import ast
 import os
 import re
+import shutil
+import subprocess
+import sys
 import tempfile
+import tomllib
+import uuid
+import zipfile
 from pathlib import Path
 
 import nbformat
 
+from lab.grading.report import write_bytes_atomic
+
 __all__ = [
     "EXERCISES_DIR",
+    "SETUP_TAG",
     "STUB",
+    "clean_notebook",
+    "exercise_number",
+    "pack",
     "release",
     "release_notebook",
+    "setup_cell",
+    "source_checkout",
     "student_source",
 ]
 
+#: The ``lab`` package's folder; the source checkout is its parent (see :func:`source_checkout`).
+_PACKAGE_DIR = Path(__file__).resolve().parent.parent
 #: The instructor versions of the exercise notebooks.
-EXERCISES_DIR = Path(__file__).resolve().parent.parent.parent / "notebooks" / "exercises"
+EXERCISES_DIR = _PACKAGE_DIR.parent / "notebooks" / "exercises"
 #: What replaces a solution block (at the block's indentation).
 STUB = 'raise NotImplementedError("{name}: your code here")'
+#: The tag of the first code cell that :func:`pack` puts in every notebook.
+SETUP_TAG = "kinematics-lab-setup"
+#: Released files and the folders created for them.
+FILE_MODE, DIR_MODE = 0o644, 0o755
 
 _BEGIN = re.compile(r"^(?P<indent>[ \t]*)#+[ \t]*BEGIN SOLUTION[ \t]*$")
 _END = re.compile(r"^[ \t]*#+[ \t]*END SOLUTION[ \t]*$")
 _MAGIC = re.compile(r"^[ \t]*[%!]")  # IPython magics and shell escapes: not Python
 _NOTEBOOK_METADATA = ("kernelspec", "language_info")
 _RUN_METADATA = ("execution", "ExecuteTime", "collapsed", "scrolled")
+_EXERCISE_FILE = re.compile(r"ex(?P<n>[0-9]+)_.*\.ipynb")
+_METADATA_KEY = "kinematics_lab"  # nb.metadata["kinematics_lab"] = {"exercise": N}
 
 
 def _parse(source: str, where: str, when: str) -> ast.Module:
@@ -125,24 +176,44 @@ def student_source(source: str, where: str = "cell") -> str:
     return released
 
 
+def exercise_number(name: str) -> int | None:
+    """The exercise a notebook is for, from its file name ``ex<N>_*.ipynb``; None otherwise."""
+    match = _EXERCISE_FILE.fullmatch(Path(name).name)
+    return int(match["n"]) if match else None
+
+
+def clean_notebook(nb):
+    """A copy of ``nb`` (an ``nbformat`` v4 node) as it is handed out: code cells without
+    outputs and execution counts, cells without run metadata, the notebook's metadata reduced
+    to ``kernelspec`` and ``language_info``."""
+    clean = nbformat.from_dict(nb)  # a deep copy
+    for cell in clean.cells:
+        for key in _RUN_METADATA:
+            cell.metadata.pop(key, None)
+        if cell.cell_type == "code":
+            cell.outputs = []
+            cell.execution_count = None
+    clean.metadata = nbformat.from_dict(
+        {key: nb.metadata[key] for key in _NOTEBOOK_METADATA if key in nb.metadata})
+    return clean
+
+
 def release_notebook(nb, name: str = "notebook"):
     """The student version of a notebook (an ``nbformat`` v4 node; a new node is returned).
 
     Code cells: solutions replaced (:func:`student_source`), outputs and execution counts
     removed. Every cell: run metadata removed. The notebook: metadata reduced to
-    ``kernelspec`` and ``language_info``. ``name`` names the notebook in error messages.
+    ``kernelspec`` and ``language_info``, plus ``kinematics_lab: {"exercise": N}`` when
+    ``name``, the notebook's file name, is ``ex<N>_*.ipynb``. ``name`` also names the notebook
+    in error messages.
     """
-    student = nbformat.from_dict(nb)  # a deep copy
+    student = clean_notebook(nb)
     for k, cell in enumerate(student.cells):
-        for key in _RUN_METADATA:
-            cell.metadata.pop(key, None)
-        if cell.cell_type != "code":
-            continue
-        cell.source = student_source(cell.source, f"{name}, cell {k}")
-        cell.outputs = []
-        cell.execution_count = None
-    student.metadata = nbformat.from_dict(
-        {key: nb.metadata[key] for key in _NOTEBOOK_METADATA if key in nb.metadata})
+        if cell.cell_type == "code":
+            cell.source = student_source(cell.source, f"{name}, cell {k}")
+    exercise = exercise_number(name)
+    if exercise is not None:
+        student.metadata[_METADATA_KEY] = nbformat.from_dict({"exercise": exercise})
     return student
 
 
@@ -150,51 +221,417 @@ def _inside(path: Path, folder: Path) -> bool:
     return path == folder or folder in path.parents
 
 
+def _notebook_bytes(nb) -> bytes:
+    return (nbformat.writes(nb) + "\n").encode("utf-8")
+
+
+def _make_dirs(folder: Path) -> None:
+    """Create ``folder`` and its missing parents, each mode 0755; existing ones are left as
+    they are."""
+    missing = []
+    while not folder.exists() and folder != folder.parent:
+        missing.append(folder)
+        folder = folder.parent
+    for path in reversed(missing):
+        try:
+            path.mkdir()
+        except FileExistsError:
+            continue
+        os.chmod(path, DIR_MODE)
+
+
+def _write(target: Path, data: bytes) -> Path:
+    """Write a released file: atomically, mode 0644 (:func:`report.write_bytes_atomic`)."""
+    return write_bytes_atomic(data, target)
+
+
+def _exercises_dir(src_dir) -> Path:
+    if src_dir is not None:
+        src = Path(src_dir).resolve()
+        if not src.is_dir():
+            raise ValueError(f"the exercise folder {str(src)!r} does not exist")
+        return src
+    if not EXERCISES_DIR.is_dir():
+        raise ValueError(f"the instructor notebooks are not here ({str(EXERCISES_DIR)!r}): this "
+                         f"lab is installed without its source checkout; run release from a "
+                         f"clone of the lab's repository, or give --src DIR")
+    return EXERCISES_DIR.resolve()
+
+
+def _released(src: Path) -> list[tuple[str, object]]:
+    """(file name, student version) of every notebook in ``src``, sorted by name; every one
+    validated before anything is written."""
+    paths = sorted(src.glob("*.ipynb"))
+    if not paths:
+        raise ValueError(f"no notebooks (*.ipynb) in {str(src)!r}")
+    released = []
+    for path in paths:
+        student = release_notebook(_read_notebook(path), path.name)
+        _validate(student, path.name)
+        released.append((path.name, student))
+    return released
+
+
+def _read_notebook(path: Path):
+    try:
+        return nbformat.read(path, as_version=4)
+    except Exception as exc:  # bad JSON, not a notebook, unreadable
+        raise ValueError(f"{path.name}: cannot be read as a notebook: {exc}") from None
+
+
+def _validate(nb, name: str) -> None:
+    try:
+        nbformat.validate(nb)
+    except nbformat.ValidationError as exc:
+        raise ValueError(f"{name}: the student version is not a valid notebook: "
+                         f"{exc.message}") from None
+
+
 def release(out_dir, src_dir=None) -> list[Path]:
     """Write the student version of every notebook in ``src_dir`` into ``out_dir``.
 
     ``src_dir`` defaults to :data:`EXERCISES_DIR` (``notebooks/exercises/``); ``out_dir`` is
-    created if needed and must not lie inside ``src_dir``. Existing files of the same names are
-    replaced. Returns the written paths, sorted by name. Raises ``ValueError`` for a bad folder,
-    no notebooks, or a notebook that cannot be released (see the module docstring); nothing is
-    written then.
+    created if needed (mode 0755) and must not lie inside ``src_dir``. Existing files of the
+    same names are replaced; each file is written mode 0644. Returns the written paths, sorted
+    by name. Raises ``ValueError`` for a bad folder, no notebooks, or a notebook that cannot be
+    released (see the module docstring); nothing is written then.
     """
-    src = Path(EXERCISES_DIR if src_dir is None else src_dir).resolve()
+    src = _exercises_dir(src_dir)
     out = Path(out_dir).resolve()
-    if not src.is_dir():
-        raise ValueError(f"the exercise folder {str(src)!r} does not exist")
     if _inside(out, src):
         raise ValueError(f"refusing to write the student versions into {str(out)!r}: it is inside "
                          f"the instructor notebooks' folder {str(src)!r}, whose files they would "
                          f"replace or sit beside; choose another --out")
-    paths = sorted(src.glob("*.ipynb"))
-    if not paths:
-        raise ValueError(f"no notebooks (*.ipynb) in {str(src)!r}")
+    released = _released(src)
+    _make_dirs(out)
+    return [_write(out / name, _notebook_bytes(nb)) for name, nb in released]
 
-    released = []
-    for path in paths:
-        try:
-            nb = nbformat.read(path, as_version=4)
-        except Exception as exc:  # bad JSON, not a notebook, unreadable
-            raise ValueError(f"{path.name}: cannot be read as a notebook: {exc}") from None
-        student = release_notebook(nb, path.name)
-        try:
-            nbformat.validate(student)
-        except nbformat.ValidationError as exc:
-            raise ValueError(f"{path.name}: the student version is not a valid notebook: "
-                             f"{exc.message}") from None
-        released.append((out / path.name, nbformat.writes(student) + "\n"))
 
-    out.mkdir(parents=True, exist_ok=True)
-    written = []
-    for target, text in released:
-        fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{target.name}.", suffix=".tmp")
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                f.write(text)
-            os.replace(tmp, target)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        written.append(target)
+# --- the student pack ------------------------------------------------------------------------
+
+_SETUP_SOURCE = """\
+# 준비 셀 (학생용 묶음이 넣은 셀): lab 이 없는 Jupyter·Colab 커널에서도 이 노트북이 돌아가게 합니다.
+# lab 이 이미 설치되어 있으면 아무 일도 하지 않습니다. 없으면 이 노트북과 같은 폴더나 한 단계 위
+# 폴더에 있는 휠(wheel) 파일을 %pip install 로 설치합니다.
+# Colab: 먼저 왼쪽 '파일' 패널(폴더 아이콘)에 휠 파일을 업로드해 노트북 옆(/content)에 두세요.
+# 채점기는 이 셀을 실행하지 않습니다 (점수와 상관없습니다).
+try:
+    import lab  # noqa: F401
+except ModuleNotFoundError:
+    import importlib
+    import os
+
+    _wheel = "WHEEL"
+    _found = [p for p in (_wheel, os.path.join(os.pardir, _wheel)) if os.path.isfile(p)]
+    if not _found:
+        raise FileNotFoundError(f"휠 파일 {_wheel} 이 없습니다: 이 노트북과 같은 폴더나 한 단계 "
+                                "위 폴더에 두세요 (Colab: 왼쪽 '파일' 패널에 업로드)") from None
+    get_ipython().run_line_magic("pip", f"install {_found[0]}")  # 곧 %pip install <휠 파일>
+    importlib.invalidate_caches()
+    import lab  # noqa: F401
+
+    print("lab 을 설치했습니다. 커널을 다시 시작하지 않아도 바로 쓸 수 있습니다.")"""
+_WHEEL_NAME = re.compile(r"[A-Za-z0-9_.+-]+\.whl")
+
+
+def setup_cell(wheel_name: str):
+    """The first code cell of every notebook in the student pack (a new ``nbformat`` node).
+
+    When ``import lab`` fails it installs ``wheel_name`` (a file name), found in the kernel's
+    working folder (the notebook's, in Jupyter; ``/content`` on Colab) or its parent, with
+    IPython's ``%pip install``, and then imports lab; when lab is there it does nothing (no
+    output). Comments in Korean tell the student what it does and, on Colab, where to upload the
+    wheel. It is pure Python in one top-level ``try`` statement, so the grader
+    (:mod:`lab.grading.source`) drops it as one statement and keeps nothing of it; it carries
+    the tag :data:`SETUP_TAG` and the cell id ``kinematics-lab-setup``.
+    """
+    if not _WHEEL_NAME.fullmatch(wheel_name):
+        raise ValueError(f"not a wheel's file name: {wheel_name!r}")
+    return nbformat.v4.new_code_cell(source=_SETUP_SOURCE.replace("WHEEL", wheel_name),
+                                     id=SETUP_TAG, metadata={"tags": [SETUP_TAG]})
+
+
+def _with_setup_cell(nb, wheel_name: str):
+    """``nb`` with :func:`setup_cell` before its first code cell (replacing an earlier one)."""
+    nb.cells = [c for c in nb.cells if SETUP_TAG not in c.get("metadata", {}).get("tags", [])]
+    first = next((k for k, c in enumerate(nb.cells) if c.cell_type == "code"), len(nb.cells))
+    cell = setup_cell(wheel_name)
+    if (nb.nbformat, nb.nbformat_minor) < (4, 5):  # cell ids came with nbformat 4.5
+        del cell["id"]
+    nb.cells.insert(first, cell)
+    return nb
+
+
+def source_checkout() -> Path:
+    """The lab's source checkout: the folder holding ``pyproject.toml`` (of the project
+    ``kinematics-lab``) and ``notebooks/`` above the ``lab`` package. ``ValueError`` when the
+    lab runs installed, without one."""
+    repo = _PACKAGE_DIR.parent
+    try:
+        with open(repo / "pyproject.toml", "rb") as f:
+            name = tomllib.load(f).get("project", {}).get("name")
+    except (OSError, tomllib.TOMLDecodeError):
+        name = None
+    if name != "kinematics-lab" or not (repo / "notebooks").is_dir():
+        raise ValueError(f"a student pack needs the lab's source checkout (the folder with "
+                         f"pyproject.toml, lab/ and notebooks/): this lab is installed at "
+                         f"{str(_PACKAGE_DIR)!r} without one; clone the lab's repository and run "
+                         f"'python -m lab release --pack' there")
+    return repo
+
+
+# Not copied for the wheel's build: hidden files and folders (version control, caches, .venv),
+# bytecode, earlier build output (build/ and dist/ at the top) and, wherever found, a venv.
+_NOT_SOURCE = re.compile(r"\..*|__pycache__|.*\.egg-info")
+_NOT_SOURCE_AT_TOP = ("build", "dist")
+
+
+def build_wheel(repo: Path, dest: Path, skip: tuple[Path, ...] = ()) -> Path:
+    """Build the lab's wheel from the checkout ``repo`` into the folder ``dest``; returns it.
+
+    The build runs ``python -m pip wheel --no-deps`` (with pip's build isolation) on a copy of
+    the checkout in a temporary folder, without version control, caches, virtual environments,
+    earlier build output and the folders in ``skip`` (the pack being written), so that it
+    leaves nothing in the source tree and cannot pick up a stale ``build/``. ``ValueError``
+    when pip is missing or the build fails (with pip's last lines)."""
+    import importlib.util
+
+    if importlib.util.find_spec("pip") is None:
+        raise ValueError(f"building the lab's wheel needs pip in this Python ({sys.executable}); "
+                         f"install it with '{sys.executable} -m ensurepip'")
+    skipped = {p.resolve() for p in skip}
+
+    def ignore(folder: str, names: list[str]) -> set[str]:
+        here = Path(folder)
+        top = here.resolve() == repo.resolve()
+        return {n for n in names
+                if _NOT_SOURCE.fullmatch(n) or (top and n in _NOT_SOURCE_AT_TOP)
+                or (here / n).resolve() in skipped or (here / n / "pyvenv.cfg").exists()}
+
+    with tempfile.TemporaryDirectory(prefix="kinematics-lab-wheel-") as tmp:
+        src, dist = Path(tmp, "src"), Path(tmp, "dist")
+        shutil.copytree(repo, src, symlinks=True, ignore=ignore)
+        command = [sys.executable, "-m", "pip", "--no-input", "wheel", "--no-deps", "--quiet",
+                   "-w", str(dist), str(src)]
+        run = subprocess.run(command, stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                             check=False)
+        wheels = sorted(dist.glob("*.whl")) if dist.is_dir() else []
+        if run.returncode != 0 or len(wheels) != 1:
+            tail = "\n".join((run.stderr or run.stdout).strip().splitlines()[-15:])
+            raise ValueError(f"building the lab's wheel failed ({' '.join(command[:6])} … "
+                             f"{repo}: exit {run.returncode}, {len(wheels)} wheel(s)):\n{tail}")
+        _make_dirs(dest)
+        return _write(dest / wheels[0].name, wheels[0].read_bytes())
+
+
+def _title(nb, default: str) -> str:
+    """The notebook's title: the first line of its first markdown cell, without the '#'s."""
+    for cell in nb.cells:
+        if cell.cell_type == "markdown" and cell.source.strip():
+            line = cell.source.strip().splitlines()[0]
+            return line.lstrip("#").strip() or default
+    return default
+
+
+def student_readme(wheel_name: str, lectures: list[tuple[str, str]],
+                   exercises: list[tuple[str, str]], errata: bool) -> str:
+    """The pack's README.md, in Korean: what is in it, opening the notebooks in Jupyter or
+    Colab, grading one's own notebook. ``lectures`` and ``exercises``: (file name, title)."""
+    rows = [f"| `{name}` | {title} |" for name, title in lectures]
+    rows += [f"| `exercises/{name}` | {title} |" for name, title in exercises]
+    if errata:
+        rows.append("| `errata.md` | 정오표: 강의 자료에서 틀리거나 서로 어긋난 곳과, 이 실습이 "
+                    "대신 따르는 것 |")
+    rows.append(f"| `{wheel_name}` | `lab` 패키지 (휠 파일): 노트북이 쓰는 기구학 라이브러리, "
+                f"MuJoCo 모델, 채점기 |")
+    first = exercises[0][0] if exercises else "ex1_rotations.ipynb"
+    n = exercise_number(first) or 1
+    table = "\n".join(rows)
+    return f"""\
+# 로봇 기구학 실습: 학생용 묶음
+
+강의 「로봇의 언어: 좌표계와 변환 마스터하기」의 실습 자료입니다. 강의 노트북으로 회전 행렬,
+오일러 각, 동차 변환, DH 파라미터, 순기구학(forward kinematics)을 따라가며 MuJoCo 로 직접
+확인하고, 연습 노트북에서 같은 함수를 직접 구현해 스스로 채점합니다.
+
+| 파일 | 내용 |
+|---|---|
+{table}
+
+## 노트북 열기
+
+모든 노트북의 첫 코드 셀은 **준비 셀**입니다. `lab` 이 설치되어 있지 않으면 휠 파일을 찾아
+`%pip install` 로 설치하고, 이미 설치되어 있으면 아무것도 하지 않습니다. 노트북을 열면 이 셀부터
+실행하세요. 채점기는 이 셀을 실행하지 않습니다.
+
+### 내 컴퓨터의 Jupyter
+
+Python 3.11 이상이 필요합니다. 이 폴더에서 터미널을 열고:
+
+```sh
+python -m venv .venv
+source .venv/bin/activate            # Windows: .venv\\Scripts\\activate
+pip install {wheel_name} jupyter
+jupyter lab
+```
+
+휠을 이렇게 미리 설치해 두면 준비 셀은 아무 일도 하지 않습니다 (`jupyter` 만 설치하고 휠 설치는
+준비 셀에 맡겨도 됩니다). 강의 노트북은 이 폴더에, 연습 노트북은 `exercises/` 에 있습니다.
+
+### Google Colab
+
+1. Colab 에서 **파일 → 노트북 업로드** 로 노트북(예: `exercises/{first}`)을 엽니다.
+2. 왼쪽 **파일** 패널(폴더 아이콘)에 `{wheel_name}` 을 업로드합니다. 노트북 옆, 즉 `/content`
+   에 두면 됩니다.
+3. 준비 셀을 실행합니다. 처음에는 MuJoCo 등을 내려받느라 1분쯤 걸릴 수 있습니다.
+
+Colab 의 런타임이 새로 시작되면 업로드한 파일이 지워지므로 2–3 단계를 다시 합니다.
+
+## 연습 문제 풀고 채점하기
+
+연습 노트북에서 `raise NotImplementedError("...: your code here")` 줄을 여러분의 코드로 바꾸고,
+「스스로 확인 (self-check)」 셀로 MuJoCo 와 비교해 봅니다. 함수의 이름과 인자는 바꾸지 마세요.
+
+노트북을 저장한 뒤, lab 을 설치한 환경(위의 `.venv`)을 켠 터미널에서, **그 노트북이 있는
+폴더**(`exercises/`)로 가서 채점합니다:
+
+```sh
+python -m lab grade {first}
+```
+
+`kinlab grade {first}` 도 같습니다. 채점기는 노트북에 적힌 연습 번호로 그 연습만 채점합니다
+(직접 고르려면 `--exercise {n}`). 검사(check)마다 통과/실패와 이유, 그리고 흔한 실수(전치 행렬,
+도(degree) 단위, 곱의 순서, standard DH 등)로 보이면 그 이름을 알려 줍니다. 채점기는 노트북에서
+import, 함수 정의(def), 상수만 가져오고, 학생 코드는 `numpy` 와 표준 라이브러리만 쓸 수 있는 격리된
+프로세스에서 실행합니다. 그러니 최상위에서 `lab` 이나 `mujoco` 를 import 하지 마세요.
+
+Colab 에서는 **파일 → 다운로드 → .ipynb 다운로드** 로 저장한 노트북을 내 컴퓨터에서 채점하거나,
+그 파일을 **파일** 패널에 올리고 새 코드 셀에서 `!python -m lab grade {first}` 를 실행합니다
+(이 셀은 채점기가 무시합니다).
+"""
+
+
+_PACK_FILES = re.compile(r"README\.md|errata\.md|.*\.ipynb|.*\.whl|\.ipynb_checkpoints")
+
+
+def _is_pack(folder: Path) -> bool:
+    """Whether ``folder`` holds nothing but what a pack holds (an earlier pack, or nothing),
+    so that replacing it loses nothing else."""
+    for entry in folder.iterdir():
+        if entry.name == "exercises" and entry.is_dir() and not entry.is_symlink():
+            if not all(_PACK_FILES.fullmatch(e.name) for e in entry.iterdir()):
+                return False
+        elif not _PACK_FILES.fullmatch(entry.name):
+            return False
+    return True
+
+
+def _zip(folder: Path, zip_path: Path) -> Path:
+    """Zip ``folder`` as ``<name>/...`` into ``zip_path`` (atomically, mode 0644); the entries
+    carry modes 0644 and 0755 and a fixed date, in sorted order."""
+    import io
+
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as z:
+        entries = [folder, *sorted(folder.rglob("*"))]
+        for path in entries:
+            name = Path(folder.name, path.relative_to(folder)).as_posix()
+            if path.is_dir():
+                info = zipfile.ZipInfo(name + "/", date_time=(1980, 1, 1, 0, 0, 0))
+                info.external_attr = (0o040000 | DIR_MODE) << 16 | 0x10
+                z.writestr(info, b"")
+            else:
+                info = zipfile.ZipInfo(name, date_time=(1980, 1, 1, 0, 0, 0))
+                info.external_attr = (0o100000 | FILE_MODE) << 16
+                info.compress_type = zipfile.ZIP_DEFLATED
+                z.writestr(info, path.read_bytes())
+    _make_dirs(zip_path.parent)
+    return _write(zip_path, buffer.getvalue())
+
+
+def pack(out_dir, *, zip_path=None, src_dir=None, notebooks_dir=None, wheel=None) -> list[Path]:
+    """Write the student pack into the folder ``out_dir`` (see the module docstring).
+
+    ``notebooks_dir`` (default: the checkout's ``notebooks/``) holds the lecture notebooks
+    ``0*.ipynb`` and ``errata.md``; ``src_dir`` (default: its ``exercises/``) the instructor
+    exercise notebooks; ``wheel`` an already built wheel of the lab (default: build one from the
+    source checkout, :func:`build_wheel`). ``zip_path``: also write a zip of the pack there.
+
+    ``out_dir`` must be new, empty, or an earlier pack (only README.md, errata.md, notebooks,
+    wheels and ``exercises/`` with notebooks); it is replaced as a whole, once everything is
+    ready. Returns the written files (the pack's, sorted, then the zip). ``ValueError`` for a
+    folder that is refused, a notebook that cannot be released, no source checkout when one is
+    needed, or a failed wheel build; nothing is written then.
+    """
+    out = Path(out_dir).resolve()
+    zipped = Path(zip_path).resolve() if zip_path is not None else None
+    repo = source_checkout() if notebooks_dir is None or wheel is None else None
+    notebooks = Path(notebooks_dir).resolve() if notebooks_dir is not None else repo / "notebooks"
+    src = _exercises_dir(src_dir if src_dir is not None else notebooks / "exercises")
+    for folder, what in ((notebooks, "the lab's notebooks"), (src, "the instructor notebooks")):
+        if _inside(out, folder) or _inside(folder, out):
+            raise ValueError(f"refusing to write the student pack into {str(out)!r}: it is inside "
+                             f"or around {what}' folder {str(folder)!r}; choose another folder")
+    if _inside(Path.cwd().resolve(), out):
+        raise ValueError(f"refusing to write the student pack into {str(out)!r}: it is the "
+                         f"current folder or holds it, and the pack replaces its folder as a "
+                         f"whole; choose a new folder")
+    if out.exists() and not (out.is_dir() and not out.is_symlink() and _is_pack(out)):
+        raise ValueError(f"refusing to write the student pack into {str(out)!r}: it exists and "
+                         f"holds files that are not a student pack's; choose a new or empty "
+                         f"folder")
+    if zipped is not None and (_inside(zipped, out) or zipped.is_dir()):
+        raise ValueError(f"the zip {str(zipped)!r} cannot be inside the pack or a folder")
+    if wheel is not None and not (Path(wheel).is_file() and _WHEEL_NAME.fullmatch(
+            Path(wheel).name)):
+        raise ValueError(f"not a wheel file: {str(wheel)!r}")
+
+    exercises = _released(src)
+    lectures = []
+    for path in sorted(notebooks.glob("0*.ipynb")):
+        nb = clean_notebook(_read_notebook(path))
+        _validate(nb, path.name)
+        lectures.append((path.name, nb))
+    errata = notebooks / "errata.md"
+
+    _make_dirs(out.parent)
+    staging = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
+    try:
+        os.chmod(staging, DIR_MODE)
+        if wheel is None:
+            built = build_wheel(repo, staging, skip=tuple(p for p in (out, zipped) if p))
+        else:
+            built = _write(staging / Path(wheel).name, Path(wheel).read_bytes())
+        _make_dirs(staging / "exercises")
+        for name, nb in lectures:
+            _write(staging / name, _notebook_bytes(_with_setup_cell(nb, built.name)))
+        for name, nb in exercises:
+            _write(staging / "exercises" / name, _notebook_bytes(_with_setup_cell(nb, built.name)))
+        if errata.is_file():
+            _write(staging / "errata.md", errata.read_bytes())
+        readme = student_readme(built.name, [(n, _title(nb, n)) for n, nb in lectures],
+                                [(n, _title(nb, n)) for n, nb in exercises], errata.is_file())
+        _write(staging / "README.md", readme.encode("utf-8"))
+        _swap_into_place(staging, out)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    written = sorted(p for p in out.rglob("*") if p.is_file())
+    if zipped is not None:
+        written.append(_zip(out, zipped))
     return written
+
+
+def _swap_into_place(staging: Path, out: Path) -> None:
+    """Rename the finished ``staging`` folder to ``out``; an earlier ``out`` is removed."""
+    if not out.exists():
+        os.rename(staging, out)
+        return
+    old = out.with_name(f".{out.name}.{uuid.uuid4().hex}.old")
+    os.rename(out, old)
+    try:
+        os.rename(staging, out)
+    except BaseException:
+        os.rename(old, out)
+        raise
+    shutil.rmtree(old, ignore_errors=True)

@@ -280,6 +280,66 @@ def _dropped_lines(result: GradeResult) -> list[str]:
             *shown]
 
 
+def _code(text: str) -> str:
+    """Student code quoted in a line: one safe line in backticks."""
+    return f"`{safe_text(text, 80)}`"
+
+
+def _functions(names: Sequence[str]) -> str:
+    shown = [f"{safe_text(n, 60)}()" for n in names[:8]]
+    more = f" and {len(names) - len(shown)} more" if len(names) > len(shown) else ""
+    return ", ".join(shown) + more
+
+
+def broken_lines(result: GradeResult) -> list[str]:
+    """The cells that do not parse, each as the cause of the functions it would define: the
+    first thing a report says (none when every cell parses)."""
+    broken = getattr(result, "broken", ())
+    if not broken:
+        return []
+    out = []
+    for b in broken:
+        error = safe_text(b.reason) + (f": {_code(b.text)}" if b.text else "")
+        if b.cell is None:
+            out.append(f"The file does not parse as Python, so nothing in it is graded: {error}")
+            unit = "the file"
+        else:
+            if not out:
+                out.append(f"{'A cell does' if len(broken) == 1 else f'{len(broken)} cells do'}"
+                           f" not parse as Python. The grader skips such a cell whole, so "
+                           f"nothing in it is graded (cells are numbered from the top of the "
+                           f"notebook, markdown cells included):")
+            out.append(f"  {b.where}, the one that starts {_code(b.first_line)}: {error}")
+            unit = "this cell"
+        if b.missing:
+            out.append(f"    so the submission has no {_functions(b.missing)}: fix {unit} first")
+    return out
+
+
+_MISSING = re.compile(r"defines no function ([^\W\d]\w*)\(\)")
+
+
+def _cause(result: GradeResult, output: str) -> str:
+    """A check's feedback, with the cell that does not parse named where the check found one of
+    its functions missing."""
+    broken = getattr(result, "broken", ())
+    if not broken or not output:
+        return output
+    notes = []
+    for name in dict.fromkeys(_MISSING.findall(output)):
+        for b in broken:
+            if name in b.missing:
+                notes.append(f"{name}() is in {b.where}, which does not parse (see the top of "
+                             f"this feedback).")
+                break
+    return output + ("\n" + "\n".join(notes) if notes else "")
+
+
+def _selection_lines(result: GradeResult) -> list[str]:
+    selection = getattr(result, "selection", "")
+    return [f"Graded: {safe_text(selection, BLOCK_CHARS)}"] if selection else []
+
+
 def _error_lines(result: GradeResult) -> list[str]:
     if not result.error:
         return []
@@ -290,13 +350,16 @@ def _error_lines(result: GradeResult) -> list[str]:
 def format_report(result: GradeResult) -> str:
     """The terminal report of one submission, exercise by exercise.
 
-    Each check: ✓ or ✗, its name, score/points and, when it lost points, the feedback indented
+    First the cells that do not parse (:func:`broken_lines`), the cause of the functions the
+    checks then find missing; the sandbox's verdict; which exercises were graded and why. Each
+    check: ✓ or ✗, its name, score/points and, when it lost points, the feedback indented
     below. A hidden check shows its score only (its details appear on Gradescope once the
     grades are published). Then the statements the grader dropped, then the total. Every
     student-derived text in it has been through :func:`safe_text`.
     """
-    out = [f"Grading {safe_name(result.submission)}", *_isolation_lines(result),
-           *_error_lines(result)]
+    broken = broken_lines(result)
+    out = [f"Grading {safe_name(result.submission)}", *(["", *broken, ""] if broken else []),
+           *_isolation_lines(result), *_selection_lines(result), *_error_lines(result)]
     by_exercise: dict[int, list[CheckResult]] = {}
     for check in result.checks:
         by_exercise.setdefault(check.exercise, []).append(check)
@@ -316,7 +379,8 @@ def format_report(result: GradeResult) -> str:
                     out.append("      (a hidden check: its details are shown once the grades "
                                "are published)")
             elif not c.passed and c.output:
-                out.append(_indent(safe_text(c.output, BLOCK_CHARS, lines=True), "      "))
+                out.append(_indent(safe_text(_cause(result, c.output), BLOCK_CHARS, lines=True),
+                                   "      "))
     out += _dropped_lines(result)
     out += ["", f"Total: {format_points(result.score)}/{format_points(result.max_score)}"
             + ("  — full marks" if result.full_marks else "")]
@@ -335,12 +399,13 @@ def _isolation_lines(result: GradeResult) -> list[str]:
 
 
 def submission_summary(result: GradeResult) -> str:
-    """Gradescope's top-level ``output``: the file, the total, the sandbox's verdict, dropped
-    statements, any error."""
-    lines = [f"Graded file: {safe_name(result.submission)}",
+    """Gradescope's top-level ``output``: the file, the cells that do not parse, the total, the
+    sandbox's verdict, the exercises graded and why, any error, dropped statements."""
+    broken = broken_lines(result)
+    lines = [f"Graded file: {safe_name(result.submission)}", *([*broken, ""] if broken else []),
              f"Score: {format_points(result.score)}/{format_points(result.max_score)}"]
-    return "\n".join(lines + _isolation_lines(result) + _error_lines(result)
-                     + _dropped_lines(result))
+    return "\n".join(lines + _isolation_lines(result) + _selection_lines(result)
+                     + _error_lines(result) + _dropped_lines(result))
 
 
 def gradescope_results(result: GradeResult) -> dict:
@@ -358,8 +423,8 @@ def gradescope_results(result: GradeResult) -> dict:
         "score": round(c.score, 4),
         "max_score": round(c.points, 4),
         "status": c.status,
-        "output": safe_text(c.output if not c.passed else (c.output or "Passed."), BLOCK_CHARS,
-                            lines=True),
+        "output": safe_text(_cause(result, c.output) if not c.passed else (c.output or "Passed."),
+                            BLOCK_CHARS, lines=True),
         "visibility": c.visibility,
     } for c in result.checks]
     data = {
@@ -452,6 +517,10 @@ def status_of(result: GradeResult) -> str:
 
 def notes_of(result: GradeResult) -> str:
     notes = []
+    broken = getattr(result, "broken", ())
+    if broken:
+        notes.append(safe_text(f"{', '.join(b.where for b in broken[:5])} "
+                               f"{'does' if len(broken) == 1 else 'do'} not parse"))
     if result.error:
         first = result.error.strip().splitlines()[0] if result.error.strip() else "error"
         notes.append(safe_text(first))
@@ -465,7 +534,8 @@ def notes_of(result: GradeResult) -> str:
 
 def gradebook_csv(results: Sequence[GradeResult]) -> str:
     """The class's gradebook as CSV: student, total, max, one column per exercise, status,
-    notes; one row per submission, in the order given (names and notes one safe line each)."""
+    notes; one row per submission, in the order given (names and notes one safe line each). An
+    exercise a submission was not graded on (it is for another one) is an empty cell."""
     paths = [r.submission for r in results]
     exercises = exercises_of(results)
     buf = io.StringIO()
@@ -473,15 +543,18 @@ def gradebook_csv(results: Sequence[GradeResult]) -> str:
     w.writerow(["student", "total", "max", *(f"ex{n}" for n in exercises), "status", "notes"])
     max_score = max((r.max_score for r in results), default=0.0)
     for r in results:
-        per = {n: sum(c.score for c in r.checks if c.exercise == n) for n in exercises}
+        graded = {c.exercise for c in r.checks}
+        per = {n: format_points(sum(c.score for c in r.checks if c.exercise == n))
+               if n in graded or not r.checks else "" for n in exercises}
         w.writerow([safe_name(student_name(r.submission, paths)), format_points(r.score),
                     format_points(r.max_score if r.checks else max_score),
-                    *(format_points(per[n]) for n in exercises), status_of(r), notes_of(r)])
+                    *(per[n] for n in exercises), status_of(r), notes_of(r)])
     return buf.getvalue()
 
 
 def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: int) -> str:
-    """One line per student and the class statistics."""
+    """One line per student and the class statistics (in points when every file had the same
+    maximum, else in percent of each file's own maximum: files for different exercises)."""
     paths = [r.submission for r in results]
     names = [safe_name(student_name(r.submission, paths)) for r in results]
     width = max((len(n) for n in names), default=7)
@@ -495,7 +568,13 @@ def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: i
     scores = [r.score for r in graded]
     top = max((r.max_score for r in results), default=0.0)
     head = f"Graded {len(results)} submission(s) in {seconds:.1f} s ({jobs} job(s))"
-    if scores:
+    if scores and len({r.max_score for r in graded}) > 1:  # files for different exercises
+        shares = [100 * r.score / r.max_score if r.max_score else 0.0 for r in graded]
+        head += (f": mean {format_points(statistics.fmean(shares))}% of each file's maximum "
+                 f"(they were graded on different exercises), median "
+                 f"{format_points(statistics.median(shares))}%, "
+                 f"{sum(r.full_marks for r in graded)} with full marks")
+    elif scores:
         head += (f": mean {format_points(statistics.fmean(scores))}/{format_points(top)}, "
                  f"median {format_points(statistics.median(scores))}, "
                  f"{sum(r.full_marks for r in graded)} with full marks")

@@ -19,7 +19,17 @@ feedback can say what was not run: magics and shell lines (``%...``, ``!...``, `
 not parse (each cell is parsed on its own, so one bad cell does not sink the rest).
 
 Cells are numbered as the student sees them: 1-based over *all* cells of the notebook, markdown
-included; line numbers are 1-based within the cell (within the file for a ``.py``).
+included, in the order they stand (not Jupyter's execution counts ``[n]``, which change with every
+run); line numbers are 1-based within the cell (within the file for a ``.py``).
+
+A cell that does not parse is also recorded in :attr:`Submission.broken` (a :class:`BrokenCell`:
+its number, its first line, the error and the functions it seems to define), so the feedback can
+name it first, as the cause of the functions the grader then finds missing.
+
+A notebook may record the exercise it is for in its metadata, as ``release`` writes it:
+``metadata["kinematics_lab"] = {"exercise": N}`` (or a list of numbers);
+:attr:`Submission.exercises` holds it (None when there is none, or for a ``.py``), and
+:attr:`Submission.exercises_note` says why a record that is not a number was ignored.
 
 This is hygiene and feedback, **not a security boundary**: decorators, default argument values
 and class bodies still run when the kept code is imported. Untrusted code is only ever run by
@@ -43,10 +53,11 @@ import json
 import os
 import re
 import stat
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
-__all__ = ["MAX_BYTES", "MAX_CODE_CHARS", "MAX_DEPTH", "Submission", "load_submission"]
+__all__ = ["MAX_BYTES", "MAX_CODE_CHARS", "MAX_DEPTH", "METADATA_KEY", "BrokenCell",
+           "Submission", "load_submission"]
 
 #: The largest submission file read (a notebook's outputs included).
 MAX_BYTES = 4 * 1024 * 1024
@@ -58,6 +69,13 @@ MAX_CODE_CHARS = 256 * 1024
 MAX_DEPTH = 100
 
 _SNIPPET = 60  # characters of a dropped statement quoted in the feedback
+
+#: The notebook metadata key ``release`` writes: ``{"exercise": N}``.
+METADATA_KEY = "kinematics_lab"
+#: The most exercise numbers a notebook's metadata may record.
+MAX_RECORDED = 32
+#: The most function names guessed from one cell that does not parse.
+MAX_GUESSED = 50
 
 # Cell magics whose body is Python that IPython runs in the user namespace: the body is kept.
 _PYTHON_CELL_MAGICS = frozenset({"time", "capture", "prun"})
@@ -84,19 +102,51 @@ _DEFINITIONS = (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)
 
 
 @dataclass(frozen=True)
+class BrokenCell:
+    """A notebook cell (or a whole ``.py``: ``cell`` None) that Python cannot parse.
+
+    ``cell``: its number, 1-based over all cells in the order they stand, markdown included;
+    ``first_line``: its first non-blank line (shortened), to find it by; ``reason``: the
+    parser's error, e.g. ``"SyntaxError: '(' was never closed"``; ``line`` and ``text``: the
+    line (1-based within the cell) the parser stopped at and that line, when known;
+    ``defines``: the functions it seems to define (its lines ``def name(`` at the left margin),
+    none of which the grader can run.
+    """
+
+    cell: int | None
+    first_line: str
+    reason: str
+    line: int | None = None
+    text: str = ""
+    defines: tuple[str, ...] = ()
+    #: Those of ``defines`` that no other cell defines: missing from the submission.
+    missing: tuple[str, ...] = ()
+
+    @property
+    def where(self) -> str:
+        """``"cell 8"``, or ``"the file"`` for a ``.py``."""
+        return f"cell {self.cell}" if self.cell is not None else "the file"
+
+
+@dataclass(frozen=True)
 class Submission:
     """What the grader runs of a submission.
 
     ``path`` is the submitted file, ``source`` the kept code re-emitted with :func:`ast.unparse`
     (valid Python), ``functions`` the names of the top-level functions it defines (in order of
     first definition), ``dropped`` one human-readable line per thing left out, e.g.
-    ``"cell 3, line 2: %matplotlib inline (a magic)"``.
+    ``"cell 3, line 2: %matplotlib inline (a magic)"``; ``broken`` the cells that do not parse
+    (also listed in ``dropped``); ``exercises`` the exercises the notebook's metadata records
+    (sorted, or None), ``exercises_note`` why a record was ignored (or None).
     """
 
     path: Path
     source: str
     functions: tuple[str, ...]
     dropped: tuple[str, ...]
+    broken: tuple[BrokenCell, ...] = ()
+    exercises: tuple[int, ...] | None = None
+    exercises_note: str | None = None
 
 
 def load_submission(path: str | Path) -> Submission:
@@ -110,7 +160,13 @@ def load_submission(path: str | Path) -> Submission:
     path = Path(path)
     suffix = path.suffix.lower()
     text = _read(path, suffix)
-    units = _notebook_cells(path, text) if suffix == ".ipynb" else [(None, text)]
+    exercises, note = None, None
+    if suffix == ".ipynb":
+        nb = _notebook(path, text)
+        units = _notebook_cells(path, nb)
+        exercises, note = _recorded_exercises(nb)
+    else:
+        units = [(None, text)]
     code_chars = sum(len(code) for _, code in units)
     if code_chars > MAX_CODE_CHARS:
         raise ValueError(f"{path.name} holds {code_chars} characters of code; the grader parses "
@@ -118,9 +174,10 @@ def load_submission(path: str | Path) -> Submission:
     future: list[ast.stmt] = []
     kept: list[ast.stmt] = []
     dropped: list[str] = []
+    broken: list[BrokenCell] = []
     for cell, code in units:
         try:
-            nodes = _parse_unit(cell, code, dropped)
+            nodes = _parse_unit(cell, code, dropped, broken)
         except _Unparsable as exc:
             raise ValueError(f"{path.name} cannot be graded: {exc.reason}") from None
         for node in nodes:
@@ -133,12 +190,15 @@ def load_submission(path: str | Path) -> Submission:
     for node in kept:
         if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef) and node.name not in functions:
             functions.append(node.name)
+    broken = [replace(b, missing=tuple(f for f in b.defines if f not in functions))
+              for b in broken]
     # every kept node was re-emitted alone (_parse_unit): this cannot recurse deeper
     source = ast.unparse(ast.Module(body=_dedupe_future(future) + kept, type_ignores=[]))
     if source:
         source += "\n"
     return Submission(
-        path=path, source=source, functions=tuple(functions), dropped=tuple(dropped)
+        path=path, source=source, functions=tuple(functions), dropped=tuple(dropped),
+        broken=tuple(broken), exercises=exercises, exercises_note=note,
     )
 
 
@@ -185,8 +245,8 @@ def _read(path: Path, suffix: str) -> str:
         raise ValueError(f"{path.name} is not UTF-8 text: {exc}") from None
 
 
-def _notebook_cells(path: Path, text: str) -> list[tuple[int, str]]:
-    """The code cells of a notebook as (1-based position among all cells, source)."""
+def _notebook(path: Path, text: str) -> dict:
+    """The notebook's JSON (a dict with a list of cells), or ``ValueError``."""
     try:
         nb = json.loads(text)
     except RecursionError:
@@ -200,6 +260,34 @@ def _notebook_cells(path: Path, text: str) -> list[tuple[int, str]]:
     cells = nb.get("cells") if isinstance(nb, dict) else None
     if not isinstance(cells, list):
         raise ValueError(f"{path.name} is not an nbformat 4 notebook (no list of cells)")
+    return nb
+
+
+def _exercise_number(value) -> int | None:
+    if isinstance(value, int) and not isinstance(value, bool) and 0 <= value <= 10**6:
+        return value
+    return None
+
+
+def _recorded_exercises(nb: dict) -> tuple[tuple[int, ...] | None, str | None]:
+    """The exercises ``nb.metadata.kinematics_lab.exercise`` records (a number or a list of
+    numbers) and, when the key is there but holds no such thing, a note saying so."""
+    metadata = nb.get("metadata")
+    if not isinstance(metadata, dict) or METADATA_KEY not in metadata:
+        return None, None
+    record = metadata[METADATA_KEY]
+    value = record.get("exercise") if isinstance(record, dict) else None
+    values = value if isinstance(value, list) and 0 < len(value) <= MAX_RECORDED else [value]
+    numbers = [_exercise_number(v) for v in values]
+    if all(n is not None for n in numbers):
+        return tuple(sorted(set(numbers))), None
+    return None, (f'its metadata "{METADATA_KEY}" records no exercise number (expected '
+                  f'{{"exercise": N}})')
+
+
+def _notebook_cells(path: Path, nb: dict) -> list[tuple[int, str]]:
+    """The code cells of a notebook as (1-based position among all cells, source)."""
+    cells = nb["cells"]
     out = []
     for i, cell in enumerate(cells, start=1):
         if not isinstance(cell, dict) or cell.get("cell_type") != "code":
@@ -242,11 +330,11 @@ def _first_line(lines: list[str], node: ast.stmt) -> str:
 
 class _Unparsable(Exception):
     """A cell Python cannot parse: ``reason`` says why; ``syntax`` when it is a syntax error
-    (which blanking magics may cure)."""
+    (which blanking magics may cure); ``lineno`` and ``text``: where, when known."""
 
-    def __init__(self, reason: str, syntax: bool):
+    def __init__(self, reason: str, syntax: bool, lineno: int | None = None, text: str = ""):
         super().__init__(reason)
-        self.reason, self.syntax = reason, syntax
+        self.reason, self.syntax, self.lineno, self.text = reason, syntax, lineno, text
 
 
 def _parse(code: str) -> ast.Module:
@@ -257,7 +345,9 @@ def _parse(code: str) -> ast.Module:
     except SyntaxError as exc:
         msg = exc.msg or "invalid syntax"
         at = f" at line {exc.lineno}" if exc.lineno else ""
-        raise _Unparsable(f"{type(exc).__name__}: {msg}{at}", syntax=True) from None
+        text = _snippet(exc.text) if isinstance(exc.text, str) else ""
+        raise _Unparsable(f"{type(exc).__name__}: {msg}{at}", syntax=True,
+                          lineno=exc.lineno or None, text=text) from None
     except (RecursionError, MemoryError):
         raise _Unparsable("nested too deeply for Python's parser", syntax=False) from None
     except ValueError as exc:  # a null byte, in some Python versions
@@ -288,19 +378,40 @@ def _unemittable(node: ast.stmt) -> str | None:
     return None
 
 
-def _skip(cell: int | None, exc: _Unparsable, dropped: list[str]) -> list[ast.stmt]:
-    """Record a cell that does not parse as dropped; nothing of it is kept. A whole .py that
-    the grader cannot parse for its own limits (not a syntax error) is the file's error: the
-    :class:`_Unparsable` goes on to :func:`load_submission`."""
+# a function defined at the left margin: what a cell that does not parse seems to define
+_TOP_DEF = re.compile(r"^(?:async[ \t]+)?def[ \t]+([^\W\d]\w*)[ \t]*\(", re.MULTILINE)
+
+
+def _guess_defines(code: str) -> tuple[str, ...]:
+    names: list[str] = []
+    for match in _TOP_DEF.finditer(code):
+        if match.group(1) not in names:
+            names.append(match.group(1))
+            if len(names) == MAX_GUESSED:
+                break
+    return tuple(names)
+
+
+def _skip(cell: int | None, exc: _Unparsable, dropped: list[str], broken: list[BrokenCell],
+          original: str) -> list[ast.stmt]:
+    """Record a cell that does not parse as dropped and broken (``original``: its code as
+    written); nothing of it is kept. A whole .py that the grader cannot parse for its own
+    limits (not a syntax error) is the file's error: the :class:`_Unparsable` goes on to
+    :func:`load_submission`."""
     if cell is None and not exc.syntax:
         raise exc
     head = f"{_where(cell, None)}: " if cell is not None else ""
     dropped.append(f"{head}{exc.reason} ({'cell' if cell is not None else 'file'} skipped)")
+    broken.append(BrokenCell(cell=cell, first_line=_snippet(original), reason=exc.reason,
+                             line=exc.lineno, text=exc.text,
+                             defines=_guess_defines(original)))
     return []
 
 
-def _parse_unit(cell: int | None, code: str, dropped: list[str]) -> list[ast.stmt]:
+def _parse_unit(cell: int | None, code: str, dropped: list[str],
+                broken: list[BrokenCell]) -> list[ast.stmt]:
     """Parse one cell (or a whole .py); return its kept top-level nodes, record the rest."""
+    original = code
     lines = code.splitlines()
     unit = "cell" if cell is not None else "file"
     if lines and lines[0].lstrip().startswith("%%"):
@@ -317,7 +428,7 @@ def _parse_unit(cell: int | None, code: str, dropped: list[str]) -> list[ast.stm
         tree = _parse(code)
     except _Unparsable as first:
         if not first.syntax:
-            return _skip(cell, first, dropped)
+            return _skip(cell, first, dropped, broken, original)
         # Only now look for magics: a line starting with % or ! cannot start a Python statement,
         # so a cell that parses has none outside string literals. Blank them (keeping line
         # numbers) and try again.
@@ -339,7 +450,7 @@ def _parse_unit(cell: int | None, code: str, dropped: list[str]) -> list[ast.stm
         try:
             tree = _parse(code)
         except _Unparsable as exc:
-            return _skip(cell, exc, dropped)
+            return _skip(cell, exc, dropped, broken, original)
 
     kept = []
     lines = _LINE_BREAK.split(code)

@@ -125,7 +125,7 @@ WRONG = {
         "test_euler_hidden_angles": F(6, 10),
     }),
     # ᴷA_I = Rᵀ: right where R is symmetric (I or a half turn)
-    "transposed_euler": ("test_matrix_from_euler_zxz", ["transpose", "erratum 3"], {
+    "transposed_euler": ("test_matrix_from_euler_zxz", ["transpose", "errata.md#e3"], {
         "test_matrix_from_euler_zxz": F(2, 16),  # (0,0,0) and (0.3,π,−0.2) = A_z(0.5) A_x(π),
                                               # a half turn
         "test_euler_hidden_angles": F(6, 10),
@@ -150,7 +150,7 @@ WRONG = {
         "test_euler_zxz_from_matrix_singular": F(3, 6),
     }),
     # (φ̇, ϑ̇, ψ̇): right only where ψ̇ = φ̇ (no case)
-    "rates_reversed": ("test_euler_zxz_rates", ["reverse order", "erratum 4"], {
+    "rates_reversed": ("test_euler_zxz_rates", ["reverse order", "errata.md#e4"], {
         "test_euler_zxz_rates": F(0, 13),     # at (0.4, π/2, −0.6), ω = e_k: ψ̇ ≠ φ̇ each time
         "test_euler_rates_hidden": F(4, 7),   # raising right (J = 1 on 4), values 3 fail
     }),
@@ -220,7 +220,7 @@ WRONG = {
         "test_rrr_hidden": F(0, 10),
     }),
     # P = ⁰r_03, the tool offset missing
-    "missing_tool": ("test_rrr_tool_point", ["tool offset is missing", "erratum 9"], {
+    "missing_tool": ("test_rrr_tool_point", ["tool offset is missing", "errata.md#e9"], {
         "test_rrr_tool_point": F(0, 14),      # l3 > 0: never right
         "test_rrr_hidden": F(4, 10),          # frames 4 right; tool 4 and consistency 2 fail
     }),
@@ -445,7 +445,7 @@ def test_euler_matrix_mistakes():
     """Oracle: each mistake model, built here from its definition."""
     right = matrix_from_euler_zxz(A, B, C)
     args = (A, B, C)
-    _says("matrix_from_euler_zxz", args, right.T, right, "transpose", "erratum 3")
+    _says("matrix_from_euler_zxz", args, right.T, right, "transpose", "errata.md#e3")
     _says("matrix_from_euler_zxz", args, rot_z(C) @ rot_x(B) @ rot_z(A), right,
           "reverse order", "A_z(φ) A_x(ϑ) A_z(ψ)")
     _says("matrix_from_euler_zxz", args, rot_z(A) @ rot_y(B) @ rot_z(C), right, "Z-Y-Z",
@@ -466,7 +466,7 @@ def test_cardan_matrix_mistakes():
     """Oracle: each mistake model, built here from its definition."""
     right = matrix_from_cardan_xyz(A, B, C)
     args = (A, B, C)
-    _says("matrix_from_cardan_xyz", args, right.T, right, "transpose", "erratum 5")
+    _says("matrix_from_cardan_xyz", args, right.T, right, "transpose", "errata.md#e5")
     _says("matrix_from_cardan_xyz", args, rot_z(C) @ rot_y(B) @ rot_x(A), right,
           "reverse order", "A_z(γ) A_y(β) A_x(α)")
     _says("matrix_from_cardan_xyz", args, rot_x(A) @ rot_y(np.radians(B)) @ rot_z(C), right,
@@ -478,7 +478,7 @@ def test_euler_from_matrix_mistakes():
     R = matrix_from_euler_zxz(A, B, C)
     f = "euler_zxz_from_matrix"
     # the angles of Rᵀ, of the reverse product, in degrees, of another sequence
-    _says(f, (R,), np.array([-C, -B, -A]) % (2 * np.pi), R, "Rᵀ", "erratum 3")
+    _says(f, (R,), np.array([-C, -B, -A]) % (2 * np.pi), R, "Rᵀ", "errata.md#e3")
     _says(f, (R,), np.array([C, B, A]), R, "reverse order")
     _says(f, (R,), np.degrees([A, B, C]), R, "degrees")
     Rzyz = rot_z(A) @ rot_y(B) @ rot_z(C)
@@ -499,7 +499,7 @@ def test_euler_rates_mistakes():
     angles, omega = np.array([A, B, C]), np.array([0.3, -0.5, 0.2])
     right = euler_zxz_rates(angles, omega)
     f = "euler_zxz_rates"
-    _says(f, (angles, omega), right[::-1], right, "reverse order", "(φ̇, ϑ̇, ψ̇)", "erratum 4")
+    _says(f, (angles, omega), right[::-1], right, "reverse order", "(φ̇, ϑ̇, ψ̇)", "errata.md#e4")
     A_IK = matrix_from_euler_zxz(*angles)
     _says(f, (angles, omega), euler_zxz_rates(angles, A_IK.T @ omega), right, "body frame K")
     _says(f, (angles, omega), euler_zxz_rates(np.radians(angles), omega), right, "degrees")
@@ -587,7 +587,7 @@ def test_rrr_tool_mistakes():
     right = chain.fk(q)[:3, 3]
     D_03 = chain.frames(q)[3]
     f = "rrr_tool_point"
-    _says(f, (q, l, l3), D_03[:3, 3], right, "tool offset is missing", "erratum 9")
+    _says(f, (q, l, l3), D_03[:3, 3], right, "tool offset is missing", "errata.md#e9")
     _says(f, (q, l, l3), D_03[:3, 3] + D_03[:3, :3] @ [0, 0, l3], right,
           "along x_3, not along z_3")
     _says(f, (q, l, l3), D_03[:3, 3] + [l3, 0, 0], right, "rotated into B_0")

@@ -212,7 +212,7 @@ def test_an_import_failure_scores_0_with_the_reason(checks, tmp_path):
             boom = 1 / 0
     """)
     result = grade(sub, checks_dir=checks, limits=FAST)
-    assert result.score == 0 and result.max_score == 9
+    assert result.score == 0 and result.max_score == 5  # it defines double: exercise 1 only
     for c in result.checks:
         assert "ZeroDivisionError" in c.output or "import" in c.output, c.output
 
@@ -505,7 +505,8 @@ def test_class_grading_writes_the_gradebook(checks, tmp_path, capsys, monkeypatc
     assert totals["alice"] == ("9", "9", "5", "4", "full marks")
     assert totals["bob"] == ("7", "9", "5", "2", "partial")
     assert totals["dave"] == ("9", "9", "5", "4", "full marks")
-    assert totals["carol"] == ("0", "9", "0", "0", "partial")  # a number, no array; no triple
+    # a number, no array; no triple: graded on exercise 1 only, the one whose function it defines
+    assert totals["carol"] == ("0", "5", "0", "", "partial")
     assert sorted(p.name for p in per_student.iterdir()) == [
         "alice.json", "bob.json", "carol.json", "dave.json"]
     for p in per_student.iterdir():
@@ -522,6 +523,78 @@ def test_class_grading_reports_an_unreadable_file_and_goes_on(checks, tmp_path):
     assert results[0].full_marks and results[1].error and results[1].score == 0
     rows = list(csv.DictReader(report.gradebook_csv(results).splitlines()))
     assert rows[1]["status"] == "error" and rows[1]["max"] == "9" and rows[1]["notes"]
+
+
+# ----------------------------------------------------------------------- a cell that does not parse
+
+
+BROKEN_DOUBLE = "def double(x):\n    y = (2.0 * x\n    return np.array([y])\n"
+
+
+def _broken_notebook(folder: Path) -> Path:
+    """Cell 1 markdown, cell 2 the imports, cell 3 double() with an unclosed parenthesis, cell
+    4 triple(), cell 5 a scratch cell."""
+    folder.mkdir(parents=True, exist_ok=True)
+    cells = [("markdown", "# Exercise"), ("code", "import numpy as np"),
+             ("code", BROKEN_DOUBLE), ("code", "def triple(x):\n    return np.array([3.0 * x])"),
+             ("code", "print(triple(1.0))")]
+    nb = {"cells": [{"cell_type": kind, "metadata": {}, "source": src,
+                     **({"outputs": [], "execution_count": None} if kind == "code" else {})}
+                    for kind, src in cells],
+          "metadata": {}, "nbformat": 4, "nbformat_minor": 5}
+    path = folder / "student.ipynb"
+    path.write_text(json.dumps(nb))
+    return path
+
+
+def test_a_cell_that_does_not_parse_is_reported_first_as_the_cause(checks, tmp_path):
+    """Oracle: the notebook written here: its 3rd cell (counting the markdown one) holds
+    double() and does not parse. The report's first lines name that cell by its number and
+    first line, Python's error and the missing double(); the check that found double()
+    missing points back to it; only then the exercises; the dropped list still has it."""
+    result = grade(_broken_notebook(tmp_path), checks_dir=checks, limits=FAST)
+    text = result.format()
+    lines = text.splitlines()
+    assert lines[0] == "Grading student.ipynb" and lines[1] == ""
+    assert lines[2].startswith("A cell does not parse as Python.")
+    assert "cells are numbered from the top of the notebook, markdown cells included" in lines[2]
+    assert lines[3] == ("  cell 3, the one that starts `def double(x):`: SyntaxError: '(' was "
+                        "never closed at line 2: `y = (2.0 * x`")
+    assert lines[4] == "    so the submission has no double(): fix this cell first"
+    assert text.index("cell 3") < text.index("Exercise 1")
+    double = by_name(result)["double(x) at three inputs"]
+    assert double.score == 0 and "defines no function double()" in double.output
+    assert ("double() is in cell 3, which does not parse (see the top of this feedback)."
+            in text)
+    assert by_name(result)["triple(x) at two inputs"].passed  # the other cells are graded
+    assert "cell 3: SyntaxError" in text[text.index("Not run by the grader"):]
+
+
+def test_gradescope_and_the_gradebook_name_the_cell_first(checks, tmp_path):
+    """Oracle: the same notebook: Gradescope's top-level output starts with the cell (after
+    the file's name), the failed test's output points to it, and the gradebook's notes start
+    with it."""
+    result = grade(_broken_notebook(tmp_path), checks_dir=checks, limits=FAST)
+    data = result.to_gradescope()
+    validate_gradescope(data)
+    output = data["output"].splitlines()
+    assert output[0] == "Graded file: student.ipynb"
+    assert output[1].startswith("A cell does not parse") and "cell 3" in output[2]
+    test = next(t for t in data["tests"] if t["name"] == "Exercise 1: double(x) at three inputs")
+    assert "double() is in cell 3, which does not parse" in test["output"]
+    row = next(csv.DictReader(report.gradebook_csv([result]).splitlines()))
+    assert row["notes"].startswith("cell 3 does not parse")
+
+
+def test_a_py_that_does_not_parse_is_reported_first(checks, tmp_path):
+    """Oracle: the .py written here does not parse: the report's first lines say so, with
+    Python's error and the functions it would define."""
+    sub = submission(tmp_path, "import numpy as np\n\n" + BROKEN_DOUBLE)
+    text = grade(sub, checks_dir=checks, limits=FAST).format()
+    lines = text.splitlines()
+    assert lines[2] == ("The file does not parse as Python, so nothing in it is graded: "
+                        "SyntaxError: '(' was never closed at line 4: `y = (2.0 * x`")
+    assert lines[3] == "    so the submission has no double(): fix the file first"
 
 
 # ---------------------------------------------------------------------------- the real checks

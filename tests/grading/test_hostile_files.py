@@ -402,6 +402,53 @@ def test_grader_error_names_the_operation():
     assert str(info.value) == "the grader could not write '/x/y': Permission denied"
 
 
+def test_an_os_error_names_the_file_that_failed_as_well():
+    """Oracle: the OSError injected, of a temporary file beside the target: the message names
+    the operation, the target and the file the system call failed on."""
+    with pytest.raises(GraderError) as info, grader._doing("write the gradebook", "/x/g.csv"):
+        raise OSError(errno.ENOENT, os.strerror(errno.ENOENT), "/x/.g.csv.1.tmp")
+    assert str(info.value) == ("the grader could not write the gradebook '/x/g.csv' "
+                               "('/x/.g.csv.1.tmp'): No such file or directory")
+
+
+def test_a_gradebook_that_cannot_be_written_is_named(checks, tmp_path, monkeypatch, capsys):
+    """Oracle: the file system: the --csv folder does not exist. Exit 2, and the message says
+    that writing the gradebook failed, at that path, and why (not "cannot write the
+    results" for whatever failed)."""
+    monkeypatch.setattr(grader, "CHECKS_DIR", checks)
+    good = write(tmp_path / "good.py", GOOD)
+    target = tmp_path / "no" / "such" / "grades.csv"
+    assert main(["grade", str(good), "--csv", str(target)]) == 2
+    err = capsys.readouterr().err
+    assert f"could not write the gradebook {str(target)!r}" in err
+    assert "No such file or directory" in err
+
+
+@pytest.mark.parametrize("where, operation", [
+    ("lab.grading.probe.run_probe", "could not run the sandbox's isolation probe"),
+    ("lab.grading.grader.grade_and_write", "could not finish grading"),
+])
+def test_an_os_error_anywhere_names_its_operation_and_path(tmp_path, monkeypatch, capsys,
+                                                           where, operation):
+    """Oracle: the fault injected, the issue's: EACCES on the interpreter, as for a normal user
+    whose Python others cannot read. Exit 2; the message names the operation that was running
+    and the interpreter's path, never "cannot write the results"."""
+    import importlib
+
+    python = "/home/someone/.venv/bin/python"
+
+    def denied(*args, **kwargs):
+        raise PermissionError(errno.EACCES, os.strerror(errno.EACCES), python)
+
+    module, name = where.rsplit(".", 1)
+    monkeypatch.setattr(importlib.import_module(module), name, denied)
+    good = write(tmp_path / "good.py", GOOD)
+    assert main(["grade", str(good), "--exercise", "1"]) == 2
+    err = capsys.readouterr().err
+    assert operation in err and repr(python) in err and "Permission denied" in err
+    assert "cannot write the results" not in err
+
+
 # ---------------------------------------------------------------------------- stale results
 
 

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from nbclient import NotebookClient
+from notebook_runner import run_notebook  # tests/ is on sys.path (tests/conftest.py's folder)
 
 from lab.__main__ import main
 from lab.grading.release import EXERCISES_DIR, release, release_notebook, student_source
@@ -146,7 +146,9 @@ def test_other_cells_are_byte_identical_and_solution_cells_differ_only_in_the_bl
     assert len(instructor.cells) == len(student.cells)
     assert (student.nbformat, student.nbformat_minor) == (instructor.nbformat,
                                                           instructor.nbformat_minor)
-    assert student.metadata == instructor.metadata  # stored clean: kernelspec, language_info
+    # stored clean (kernelspec, language_info), plus the exercise the notebook is for
+    assert student.metadata == {**instructor.metadata,
+                                "kinematics_lab": {"exercise": GRADED[name][0]}}
     changed = 0
     for k, (a, b) in enumerate(zip(instructor.cells, student.cells, strict=True)):
         blocks = solution_blocks(a.source) if a.cell_type == "code" else []
@@ -202,7 +204,8 @@ def test_outputs_execution_counts_and_run_metadata_are_stripped(tmp_path):
     nbformat.write(_with_outputs(instructor), src / "ex1_rotations.ipynb")
     (path,) = release(out, src_dir=src)
     student, expected = read(path), read(EXERCISES_DIR / "ex1_rotations.ipynb")
-    assert student.metadata == expected.metadata  # widgets and vscode gone
+    # widgets and vscode gone; the exercise recorded
+    assert student.metadata == {**expected.metadata, "kinematics_lab": {"exercise": 1}}
     for cell in student.cells:
         assert cell.metadata == {"tags": ["keep-me"]}
         if cell.cell_type == "code":
@@ -313,15 +316,10 @@ def test_cli_release_refuses_bad_input_with_exit_2(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("name", GRADED)
-def test_the_student_version_runs_and_fails_only_with_not_implemented(name, released, tmp_path,
-                                                                       monkeypatch):
+def test_the_student_version_runs_and_fails_only_with_not_implemented(name, released, tmp_path):
     """Run top to bottom, errors allowed: the setup cells run, each self-check cell raises
     NotImplementedError (it calls a stub), nothing raises anything else."""
-    monkeypatch.setenv("MPLBACKEND", "Agg")
-    monkeypatch.setenv("MUJOCO_GL", os.environ.get("MUJOCO_GL", "egl"))
-    nb = read(released[name])
-    NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
-                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    nb = run_notebook(read(released[name]), tmp_path, allow_errors=True)
     errors = [o for _, c in code_cells(nb) for o in c.outputs if o.output_type == "error"]
     assert errors, f"{name}: no self-check cell failed in the student version"
     assert {e.ename for e in errors} == {"NotImplementedError"}, [e.evalue for e in errors]
@@ -352,3 +350,113 @@ def test_the_student_notebook_scores_zero_without_a_crash(name, released):
     for check in result.checks:
         assert check.score == 0, check.name
         assert "NotImplementedError" in check.output, f"{check.name}: {check.output}"
+
+
+# --- what the student version records and says; how it is written (issue 9, items 2, 3, 7)
+
+
+@pytest.mark.parametrize("name", GRADED)
+def test_the_released_notebook_records_its_exercise_in_the_metadata(name, released):
+    """Oracle: the notebook file's raw JSON (read with ``json``, not nbformat) and this test's
+    own table of exercise numbers (GRADED): ``metadata.kinematics_lab == {"exercise": N}``, the
+    key ``grade`` reads, exactly as specified."""
+    raw = json.loads(released[name].read_text(encoding="utf-8"))
+    assert raw["metadata"]["kinematics_lab"] == {"exercise": GRADED[name][0]}
+    assert type(raw["metadata"]["kinematics_lab"]["exercise"]) is int
+
+
+def test_a_notebook_not_named_exN_records_no_exercise(tmp_path):
+    """Oracle: the file name rule ``ex<N>_*.ipynb``: ``broken.ipynb`` gets no key; ``ex12_x``
+    gets 12 (several digits), ``ex3.ipynb`` none (no underscore)."""
+    src = _notebook_with(tmp_path, GOOD)
+    for name in ("ex12_x.ipynb", "ex3.ipynb"):
+        (src / name).write_bytes((src / "broken.ipynb").read_bytes())
+    written = {p.name: read(p).metadata for p in release(tmp_path / "out", src_dir=src)}
+    assert "kinematics_lab" not in written["broken.ipynb"]
+    assert "kinematics_lab" not in written["ex3.ipynb"]
+    assert written["ex12_x.ipynb"]["kinematics_lab"] == {"exercise": 12}
+
+
+_GRADE_COMMAND = re.compile(r"(?:python -m lab|kinlab) grade (\S+)")
+
+
+@pytest.mark.parametrize("name", GRADED)
+def test_the_released_notebook_tells_the_student_to_grade_their_own_file(name, released):
+    """Oracle: the released file's own name. Every ``python -m lab grade FILE`` in the student
+    version names that file, as it sits in the student's folder (no path into the
+    repository's instructor notebooks)."""
+    commands = [m[1] for cell in read(released[name]).cells
+                for m in _GRADE_COMMAND.finditer(cell.source)]
+    assert commands, f"{name}: no grade command for the student"
+    assert set(commands) == {released[name].name}, commands
+    text = "\n".join(cell.source for cell in read(released[name]).cells)
+    assert "notebooks/exercises/" not in text
+
+
+def _modes(paths) -> dict[str, str]:
+    return {str(p): oct(p.stat().st_mode & 0o777) for p in paths}
+
+
+def test_released_files_are_mode_0644_and_new_folders_0755_whatever_the_umask(tmp_path):
+    """Oracle: ``os.stat`` of what ``release`` wrote under a umask of 077 (a temporary file
+    alone would give 0600): every notebook 0644, every folder it created 0755, an existing
+    folder's mode left alone."""
+    existing = tmp_path / "existing"
+    existing.mkdir(mode=0o700)
+    os.chmod(existing, 0o700)
+    out = existing / "a" / "b"
+    old = os.umask(0o077)
+    try:
+        paths = release(out)
+        again = release(out)  # replacing files keeps the modes
+    finally:
+        os.umask(old)
+    assert paths == again and len(paths) == len(GRADED)
+    assert set(_modes(paths).values()) == {"0o644"}
+    assert _modes([existing / "a", out]) == {str(existing / "a"): "0o755", str(out): "0o755"}
+    assert oct(existing.stat().st_mode & 0o777) == "0o700"
+    assert sorted(p.name for p in out.iterdir()) == list(GRADED)  # no temporary file left
+
+
+def test_release_without_nbformat_says_which_extra_to_install(monkeypatch, capsys):
+    """Oracle: the instructor extra of pyproject.toml (``kinematics-lab[instructor]``). With
+    nbformat missing, ``release`` exits 2 with one line naming the package and the extra, no
+    traceback."""
+    import sys
+
+    monkeypatch.setitem(sys.modules, "nbformat", None)  # import nbformat -> ModuleNotFoundError
+    monkeypatch.delitem(sys.modules, "lab.grading.release")
+    assert main(["release", "--out", "unused"]) == 2
+    err = capsys.readouterr().err
+    assert "'nbformat'" in err and "kinematics-lab[instructor]" in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert not Path("unused").exists()
+
+
+def test_gradescope_with_a_missing_dependency_says_which_extra_to_install(monkeypatch, capsys):
+    """Oracle: as above, for ``gradescope``: a third-party module missing while building gives
+    one line with the extra; a missing module of the lab itself is a bug and is raised."""
+    from lab.grading import gradescope
+
+    def missing(name):
+        def build(*args, **kwargs):
+            raise ModuleNotFoundError(f"No module named {name!r}", name=name)
+        return build
+
+    monkeypatch.setattr(gradescope, "build", missing("some_instructor_dependency"))
+    assert main(["gradescope", "--out", "unused.zip"]) == 2
+    err = capsys.readouterr().err
+    assert "'some_instructor_dependency'" in err and "kinematics-lab[instructor]" in err
+    monkeypatch.setattr(gradescope, "build", missing("lab.nothing"))
+    with pytest.raises(ModuleNotFoundError):
+        main(["gradescope", "--out", "unused.zip"])
+
+
+def test_cli_zip_without_pack_is_bad_input(capsys):
+    """Oracle: the CLI's contract (exit 2 on bad input): ``--zip`` is the pack's zip, so it
+    needs ``--pack``; ``--out`` and ``--pack`` exclude each other (argparse exits 2)."""
+    assert main(["release", "--zip"]) == 2
+    assert "--pack" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as info:
+        main(["release", "--out", "a", "--pack", "b"])
+    assert info.value.code == 2

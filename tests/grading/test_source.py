@@ -310,3 +310,83 @@ def test_snippets_count_lines_as_python_does(tmp_path):
     line, so the dropped statement after it is quoted from its own line."""
     sub = load_submission(_py(tmp_path, 'S = "a\x0cb\u2028c"\nprint(S)\n'))
     assert sub.dropped == ("line 2: print(S) (a top-level statement)",)
+
+
+# -------------------------------------------------------------------------- cells that do not parse
+
+
+def test_a_cell_that_does_not_parse_is_recorded_with_its_number_and_first_line(tmp_path):
+    """Oracle: the notebook written here. The broken cell is the 4th from the top (a markdown
+    cell counts, as Jupyter stands them; execution counts play no part), its first line is
+    ``def rot_x(alpha):``, Python's error is the unclosed parenthesis of its line 3; it defines
+    rot_x and helper, of which only helper is defined again elsewhere."""
+    broken = ROT_X.replace("[0.0, s, c]])", "[0.0, s, c]]") + "\ndef helper():\n    pass\n"
+    path = _notebook(tmp_path, ["md:# Exercise 1", "import numpy as np",
+                                "def helper():\n    return 1", broken, "def rot_y(b):\n    pass"])
+    sub = load_submission(path)
+    assert sub.functions == ("helper", "rot_y")
+    (cell,) = sub.broken
+    assert (cell.cell, cell.where, cell.first_line) == (4, "cell 4", "def rot_x(alpha):")
+    assert cell.reason == "SyntaxError: '(' was never closed at line 3"
+    assert (cell.line, cell.text) == (3, "return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], "
+                                         "[0.0, s, c]]")
+    assert cell.defines == ("rot_x", "helper") and cell.missing == ("rot_x",)
+    assert "cell 4: SyntaxError: '(' was never closed at line 3 (cell skipped)" in sub.dropped
+
+
+def test_a_py_that_does_not_parse_is_one_broken_file(tmp_path):
+    """Oracle: the file written here: no cell number (``the file``), the first line quoted,
+    every function it would define missing."""
+    path = tmp_path / "student.py"
+    path.write_text("import numpy as np\n\ndef rot_x(a):\n    return np.eye(3\n\ndef rot_y(b):\n"
+                    "    return 1\n")
+    (cell,) = load_submission(path).broken
+    assert (cell.cell, cell.where, cell.first_line) == (None, "the file", "import numpy as np")
+    assert cell.missing == ("rot_x", "rot_y") and cell.reason.startswith("SyntaxError")
+
+
+def test_a_cell_with_magics_that_parses_once_they_are_blanked_is_not_broken(tmp_path):
+    """Oracle: the cell written here parses once its magic line is blanked: nothing broken."""
+    sub = load_submission(_notebook(tmp_path, ["%matplotlib inline\n" + ROT_X]))
+    assert sub.broken == () and sub.functions == ("rot_x",)
+
+
+# ---------------------------------------------------------------------------- recorded exercise
+
+
+def _with_metadata(tmp_path, metadata, name="submission.ipynb"):
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(ROT_X)]
+    nb.metadata.update(metadata)
+    path = tmp_path / name
+    path.write_text(json.dumps(nb))
+    return path
+
+
+@pytest.mark.parametrize("metadata, exercises, note", [
+    ({"kinematics_lab": {"exercise": 1}}, (1,), None),  # what release writes
+    ({"kinematics_lab": {"exercise": [3, 1, 3]}}, (1, 3), None),
+    ({}, None, None),
+    ({"kinematics_lab": {"exercise": "1"}}, None, "records no exercise number"),
+    ({"kinematics_lab": {"exercise": True}}, None, "records no exercise number"),
+    ({"kinematics_lab": {"exercise": -2}}, None, "records no exercise number"),
+    ({"kinematics_lab": {"exercise": []}}, None, "records no exercise number"),
+    ({"kinematics_lab": {"exercise": list(range(100))}}, None, "records no exercise number"),
+    ({"kinematics_lab": "ex1"}, None, "records no exercise number"),
+])
+def test_the_exercise_a_notebook_records_in_its_metadata(tmp_path, metadata, exercises, note):
+    """Oracle: the metadata written here, in release's format ``{"kinematics_lab":
+    {"exercise": N}}`` (or a list of N): whole numbers ≥ 0 only; anything else is no record,
+    with a note saying so."""
+    sub = load_submission(_with_metadata(tmp_path, metadata))
+    assert sub.exercises == exercises
+    assert (sub.exercises_note is None) if note is None else (note in sub.exercises_note)
+    assert sub.functions == ("rot_x",)
+
+
+def test_a_py_records_no_exercise(tmp_path):
+    """Oracle: a .py has no metadata."""
+    path = tmp_path / "student.py"
+    path.write_text(ROT_X)
+    sub = load_submission(path)
+    assert sub.exercises is None and sub.exercises_note is None

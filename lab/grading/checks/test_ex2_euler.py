@@ -9,7 +9,7 @@ Answer key:
   matrices) and ϑ must lie in [0, π];
 - ``euler_zxz_rates``: J_K(q), the body-frame angular Jacobian of site K from ``mj_jacSite``
   rotated into K, must map the student's rates back to ω_K: J_K(q) · rates = ω_K. At sin ϑ = 0
-  (ϑ = 0 and ϑ = π, erratum 4) the map does not exist and the function must raise.
+  (ϑ = 0 and ϑ = π, notebooks/errata.md#e4) the map does not exist and the function must raise.
 """
 
 from __future__ import annotations
@@ -225,9 +225,10 @@ REGULAR = [(0.3, 0.3, 0.2), (2.0, -0.3, -2.0), (0.3, PI - 0.3, 0.2), (-1.0, PI +
 def test_euler_zxz_rates_singular(student, cases):
     """euler_zxz_rates raises ValueError at sin ϑ = 0 (ϑ = 0 and ϑ = π).
 
-    Erratum 4: the singularity is at ϑ = π too. ZeroDivisionError and FloatingPointError are
-    accepted as well. 4 singular angle sets, each beside a regular one (ϑ ± 0.3) where it must
-    return instead; scored as a predicate, so raising everywhere earns nothing.
+    Errata entry 4 (notebooks/errata.md#e4): the singularity is at ϑ = π too.
+    ZeroDivisionError and FloatingPointError are accepted as well. 4 singular angle sets, each
+    beside a regular one (ϑ ± 0.3) where it must return instead; scored as a predicate, so
+    raising everywhere earns nothing.
     """
     _check_raises(student, cases, SINGULAR, REGULAR)
 

@@ -30,7 +30,7 @@ def _candidates():
         pids = []
     for pid in pids:
         yield f"/proc/{pid}/cwd"
-        yield f"/proc/{pid}/root/work/main"
+        yield f"/proc/{pid}/root"
 
 
 def _steal():

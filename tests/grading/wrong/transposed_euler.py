@@ -1,4 +1,4 @@
-"""Mistake: the matrix the lecture prints, ᴷA_I = (A_z(ψ) A_x(ϑ) A_z(φ))ᵀ (erratum 3).
+"""Mistake: the matrix the lecture prints, ᴷA_I = (A_z(ψ) A_x(ϑ) A_z(φ))ᵀ (errata entry 3).
 
 Graded as ../solutions/solution.py with this file appended (tests/grading/test_checks.py
 builds it), so the definitions here replace the solution's; everything else is correct.
