@@ -53,11 +53,14 @@ import json
 import os
 import re
 import stat
-from dataclasses import dataclass, replace
+import subprocess
+import sys
+import threading
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
-__all__ = ["MAX_BYTES", "MAX_CODE_CHARS", "MAX_DEPTH", "METADATA_KEY", "BrokenCell",
-           "Submission", "load_submission"]
+__all__ = ["AST_LOCK", "MAX_BYTES", "MAX_CODE_CHARS", "MAX_DEPTH", "METADATA_KEY",
+           "BrokenCell", "Submission", "load_submission"]
 
 #: The largest submission file read (a notebook's outputs included).
 MAX_BYTES = 4 * 1024 * 1024
@@ -70,6 +73,12 @@ MAX_DEPTH = 100
 
 _SNIPPET = 60  # characters of a dropped statement quoted in the feedback
 
+#: Held around every use of :mod:`ast` in the grader's own process (it parses only the trusted
+#: checks; a student's file is parsed in a process of its own, see :func:`load_submission`).
+#: CPython 3.11 keeps the AST constructor's recursion depth in per-interpreter state, so two
+#: threads parsing at once (a class graded ``--jobs 2``) can fail with "SystemError: AST
+#: constructor recursion depth mismatch" (python/cpython#106905).
+AST_LOCK = threading.RLock()
 #: The notebook metadata key ``release`` writes: ``{"exercise": N}``.
 METADATA_KEY = "kinematics_lab"
 #: The most exercise numbers a notebook's metadata may record.
@@ -156,8 +165,80 @@ def load_submission(path: str | Path) -> Submission:
     neither a notebook nor a ``.py`` (naming the suffix), a file larger than :data:`MAX_BYTES`
     or with more than :data:`MAX_CODE_CHARS` characters of code, or a notebook that is not
     valid notebook JSON.
+
+    The file is read and parsed in a child process (``python -I -S -B`` running this module,
+    standard library only) with :data:`PARSE_LIMITS` on memory and time, so a hostile file is
+    this submission's error and never the grader's (see :func:`_parse_in_this_process`).
     """
     path = Path(path)
+    try:
+        proc = subprocess.run([sys.executable, "-I", "-S", "-B", _THIS_FILE, os.fspath(path)],
+                              stdin=subprocess.DEVNULL, capture_output=True,
+                              timeout=PARSE_LIMITS["seconds"])
+    except subprocess.TimeoutExpired:
+        raise ValueError(f"{path.name} took more than {PARSE_LIMITS['seconds']} s to parse; "
+                         f"the grader gives up on it") from None
+    try:
+        reply = json.loads(proc.stdout)
+        if reply.get("ok") is True:
+            return _submission_from_json(path, reply["submission"])
+        message = str(reply["error"])
+    except (ValueError, KeyError, TypeError, AttributeError):
+        status = (f"signal {-proc.returncode}" if proc.returncode < 0
+                  else f"exit status {proc.returncode}")
+        message = (f"{path.name} could not be parsed within the grader's limits "
+                   f"({PARSE_LIMITS['memory_bytes'] >> 20} MB, {PARSE_LIMITS['seconds']} s; "
+                   f"the parser ended with {status})")
+    raise ValueError(message)
+
+
+#: The parsing process's limits: address space (bytes) and CPU and wall-clock seconds.
+PARSE_LIMITS = {"memory_bytes": 1 << 30, "seconds": 20}
+_THIS_FILE = os.path.abspath(__file__)
+
+
+def _submission_to_json(sub: Submission) -> dict:
+    return {"source": sub.source, "functions": list(sub.functions), "dropped": list(sub.dropped),
+            "broken": [asdict(b) for b in sub.broken], "exercises": sub.exercises,
+            "exercises_note": sub.exercises_note}
+
+
+def _submission_from_json(path: Path, data: dict) -> Submission:
+    broken = tuple(BrokenCell(**{k: tuple(v) if isinstance(v, list) else v
+                                 for k, v in b.items()}) for b in data["broken"])
+    exercises = data["exercises"]
+    return Submission(path=path, source=str(data["source"]),
+                      functions=tuple(map(str, data["functions"])),
+                      dropped=tuple(map(str, data["dropped"])), broken=broken,
+                      exercises=None if exercises is None else tuple(map(int, exercises)),
+                      exercises_note=data["exercises_note"])
+
+
+def _parse_in_this_process(argv: list[str]) -> int:
+    """The parsing process (``python -I -S -B source.py PATH``): limits first, then
+    :func:`_load`; one JSON line on stdout. Run apart from the grader because a hostile file
+    can exhaust memory, and because CPython 3.11 keeps the AST constructor's recursion depth
+    per interpreter: a RecursionError inside it can leave that count off balance, and every
+    later parse in the process then fails with "SystemError: AST constructor recursion depth
+    mismatch" (python/cpython#106905)."""
+    import resource
+
+    memory = PARSE_LIMITS["memory_bytes"]
+    resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+    cpu = PARSE_LIMITS["seconds"]
+    resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
+    try:
+        reply = {"ok": True, "submission": _submission_to_json(_load(Path(argv[1])))}
+    except ValueError as exc:
+        reply = {"ok": False, "error": str(exc)}
+    except (MemoryError, RecursionError):
+        reply = {"ok": False, "error": f"{Path(argv[1]).name} is too large or nested too "
+                                       f"deeply for the grader to parse"}
+    sys.stdout.write(json.dumps(reply))
+    return 0
+
+
+def _load(path: Path) -> Submission:
     suffix = path.suffix.lower()
     text = _read(path, suffix)
     exercises, note = None, None
@@ -518,3 +599,7 @@ def _dedupe_future(nodes: list[ast.stmt]) -> list[ast.stmt]:
     if not names:
         return []
     return [ast.ImportFrom(module="__future__", names=[ast.alias(n) for n in names], level=0)]
+
+
+if __name__ == "__main__":
+    sys.exit(_parse_in_this_process(sys.argv))
