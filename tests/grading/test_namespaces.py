@@ -66,23 +66,27 @@ def sub(tmp_path):
     return load_submission(path)
 
 
-def _in_namespaces(student) -> bool:
-    return "pid_namespace" in student.measures and "private_tmp" in student.measures
+def _require(student, measure: str) -> None:
+    if measure not in student.measures:
+        why = ("the interpreter or numpy lives under /tmp, which must then stay visible"
+               if measure == "private_tmp" and "pid_namespace" in student.measures
+               else "no namespaces here")
+        pytest.skip(f"{why} (measures: {student.measures})")
 
 
 def test_process_one_of_its_own_pid_namespace(sub, inside):
     with StudentProcess(sub) as student:
-        if not _in_namespaces(student):
-            pytest.skip(f"no namespaces here (measures: {student.measures})")
+        _require(student, "pid_namespace")
         pid, count, highest, others_in_tmp = student.call("view")
+        private = "private_tmp" in student.measures
     assert pid == 1 and count <= 2 and highest <= 2  # itself (and perhaps a zombie child)
-    assert others_in_tmp == 0  # only its scratch folder
+    if private:
+        assert others_in_tmp == 0  # only its scratch folder
 
 
 def test_the_private_tmp_is_bounded_and_invisible_outside(sub, inside):
     with StudentProcess(sub, Limits(disk_bytes=8 * 1024**2, file_bytes=64 * 1024**2)) as student:
-        if not _in_namespaces(student):
-            pytest.skip(f"no namespaces here (measures: {student.measures})")
+        _require(student, "private_tmp")
         enospc, written_mb = student.call("fill")
         assert student.call("leave_a_file") == 1.0
     assert enospc == 1.0 and written_mb <= 8
