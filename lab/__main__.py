@@ -77,10 +77,15 @@ def _cmd_extract(args) -> int:
     print(result.format())
     print()
     q = np.random.default_rng(args.seed).uniform(-np.pi, np.pi, size=(100, result.chain.n))
-    pos, rot = result.errors(q)
-    ok = pos <= 1e-12 and rot <= 1e-12
+    err = result.frame_errors(q)
+    residual, tol = max(err.values()), result.tolerance
+    ok = residual <= tol
+    k = len(result.snapped)
+    snapped = f" after snapping {k} value{'s' if k > 1 else ''}" if k else ""
     print(f"{'OK' if ok else 'FAIL'}: checked against MuJoCo at {len(q)} random q: max position "
-          f"error {pos:.2e} m, max rotation error {rot:.2e} rad of the end frame (tol 1e-12)")
+          f"error {err['position']:.2e} m, max rotation error {err['rotation']:.2e} rad of the "
+          f"end frame; max frame error{snapped} {residual:.2e} (z_i on joint i's axis, O_i on "
+          f"its line, the end frame; tol {tol:.2g})")
     return 0 if ok else 1
 
 
@@ -109,7 +114,8 @@ def _cmd_render(args) -> int:
     out = Path(args.out) if args.out else Path(f"{model.stem}.png")
     try:
         image = render(str(model), q=q, width=args.width, height=args.height,
-                       frames=not args.no_frames, labels=args.labels)
+                       frames=not args.no_frames, labels=args.labels,
+                       joint_axes=args.joint_axes)
     except RuntimeError as exc:  # no offscreen OpenGL: the user must install one
         raise _BadInput(str(exc)) from None
     try:
@@ -279,10 +285,12 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "extract",
         help="read the DH table off a MuJoCo model (the lecture's frame-assignment rules)",
-        description="Extract the modified DH table of a serial MuJoCo model from the world to "
-        "an end site or body (default: the last body with a joint), with base, tool and how "
-        "each parameter was found; then check it against MuJoCo at 100 random q. Exit 0 if "
-        "it agrees within 1e-12, 1 if not, 2 on bad input.",
+        description="Extract the modified DH table of a MuJoCo model (MJCF or URDF) from the "
+        "world to an end site or body (default: the last body with a joint; a model that "
+        "branches, such as an arm with a gripper, needs the end), with base, tool and how each "
+        "parameter was found; joints off that path are listed as ignored (held at qpos0). Then "
+        "check it against MuJoCo at 100 random q. Exit 0 if every frame agrees within 1e-12 "
+        "(plus what snapping values to clean numbers costs), 1 if not, 2 on bad input.",
     )
     p.add_argument("model", metavar="MODEL", help=_MODEL_HELP)
     p.add_argument("--site", metavar="NAME", help="the end frame: a site")
@@ -294,7 +302,8 @@ def build_parser() -> argparse.ArgumentParser:
         "plots",
         help="write the lecture's figures (PNG, SVG) and the gimbal-lock GIF",
         description="Write every figure of lab.plots into a folder: the RRR's DH frames, the "
-        "Euler and Cardan rate singularities, both gimbals' Jacobian singular values, the "
+        "DH parameters drawn on the RRR and on the PUMA 560, the Euler and Cardan rate "
+        "singularities, both gimbals' Jacobian singular values, the "
         "RRR's workspace and its frame errors against MuJoCo, and the gimbal-lock GIF. "
         "Prints each path.",
     )
@@ -322,7 +331,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the PNG to write (default: rrr.png, or MODEL-NAME.png for --model)")
     p.add_argument("--width", type=int, default=640, metavar="W", help="pixels (default 640)")
     p.add_argument("--height", type=int, default=480, metavar="H", help="pixels (default 480)")
-    p.add_argument("--labels", action="store_true", help="write each site's name beside it")
+    p.add_argument("--labels", action="store_true", help="write each site's name beside it "
+                   "(coinciding sites share one label: B0 = B1 = B2)")
+    p.add_argument("--joint-axes", action="store_true",
+                   help="draw each joint's axis as a numbered line (joint 1, joint 2, …)")
     p.add_argument("--no-frames", action="store_true", help="do not draw the site frames")
     p.set_defaults(func=_cmd_render)
 

@@ -1,11 +1,18 @@
 """MuJoCo model → DH table: the lecture's frame-assignment guide, applied by the computer.
 
-:func:`extract` reads a MuJoCo model of a serial robot (hinge and slide joints), places the DH
-frames B_0 … B_n on its joint axes by the rules of the lecture's section "DH 규약 적용 가이드:
-좌표계 설정 규칙" and returns the DH table (modified convention, the lecture's) with a base and a
-tool, and a sentence per parameter saying how it was found. :func:`chain_from_model` returns
-just the :class:`lab.dh.Chain`. For every q, ``chain.fk(q)`` is the pose of the end frame (a site
-or body) that MuJoCo computes at ``qpos = q``, and frame B_i turns (slides) about joint i's axis.
+:func:`extract` reads a MuJoCo model of a robot (hinge and slide joints on the path to its end),
+places the DH frames B_0 … B_n on its joint axes by the rules of the lecture's section
+"DH 규약 적용 가이드: 좌표계 설정 규칙" and returns the DH table (modified convention,
+the lecture's) with a base and a tool, and a sentence per parameter saying how it was found.
+:func:`chain_from_model` returns just the :class:`lab.dh.Chain`. For every q, ``chain.fk(q)``
+is the pose of the end frame (a site or body) that MuJoCo computes when the path's joints are
+at q (:meth:`Extraction.qpos`), and frame B_i turns (slides) about joint i's axis.
+
+The model may branch (an arm with a gripper): the chain is the path from the world to the end,
+and the joints off that path (the fingers) are *ignored*, held at their ``qpos0``; they cannot
+move the end. With no end given, a branching model is refused with the list of possible ends.
+URDF files (a path ending in ``.urdf``, or text whose root is ``<robot>``) are compiled by MuJoCo
+like MJCF, kinematics only: see :func:`load`.
 
 The rules (modified convention: z_i is the axis of joint i; notebooks/errata.md#e6)
 ------------------------------------------------------------------------------------
@@ -51,9 +58,16 @@ frame from the world origin at q = 0):
 
 - axes are *parallel* when ‖z_i × z_{i+1}‖ < 1e-9 (dimensionless);
 - non-parallel axes *intersect* when their distance is below 1e-9 s;
-- parallel axes *coincide* when their distance is below 1e-13 s;
-- lengths within 1e-13 s of 0 print (and are stored) as exactly 0, angles within 1e-13 rad of
-  a multiple of π/2 as that multiple, so that a table reads like the lecture's.
+- parallel axes *coincide* when their distance is below 1e-9 s;
+- *clean numbers*: lengths within 1e-9 s of 0 or of a multiple of 0.1 mm, and angles within
+  1e-9 rad of a multiple of π/12, are stored (and print) as that number, so that a table reads
+  like the lecture's even for a model with rounded numbers (a URDF's ``rpy="1.57079632679 0 0"``
+  would otherwise give ``d_2 = -1.00135e-12``). Snaps larger than 1e-13 are listed in
+  :attr:`Extraction.snapped`; the base is not snapped and the tool is computed from the snapped
+  table, so the end pose at q = 0 stays exact. :meth:`Extraction.residual` is the largest frame
+  error of the snapped table against MuJoCo, and :attr:`Extraction.tolerance` what the snaps can
+  cost to first order: 1e-12 plus 2 (Σ|δ length| + 2 n s Σ|δ angle|), as every link spans
+  at most 2 s and the tool, fitted at q = 0, undoes each snap once more elsewhere.
 
 Axes that are almost, but not exactly, parallel (angles between about 1e-9 and 1e-6 rad) make
 the common normal ill-conditioned (the classic weakness of DH): such a model is extracted, but
@@ -63,7 +77,10 @@ its ``fk`` may then agree with MuJoCo only to about 1e-8 instead of 1e-12.
 from __future__ import annotations
 
 import math
+import os
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -73,22 +90,29 @@ from lab.rotations import rotation_angle
 from lab.sim import Sim, load_model, model_name
 from lab.transforms import invert
 
-__all__ = ["Extraction", "chain_from_model", "extract"]
+__all__ = ["Extraction", "chain_from_model", "extract", "load"]
 
 #: Axes are parallel when ‖z_i × z_{i+1}‖ is below this.
 PARALLEL_EPS = 1e-9
 #: Non-parallel axes intersect when their distance is below this times the length scale.
 INTERSECT_EPS = 1e-9
-#: Parallel axes coincide, and lengths snap to 0, below this times the length scale; angles snap
-#: to multiples of π/2 within this many radians.
+#: Parallel axes coincide, and lengths snap to clean numbers (0, multiples of 0.1 mm), below this
+#: times the length scale; angles snap to multiples of π/12 within this many radians.
+CLEAN = 1e-9
+#: Snaps smaller than this (times the length scale for lengths) are float noise, not reported.
 SNAP = 1e-13
+#: The grid of clean lengths (m): 0.1 mm.
+_LENGTH_GRID = 1e-4
+#: The check's tolerance before snapping, m and rad.
+CHECK_TOL = 1e-12
 #: The internal check that every link transform has the DH form (times the length scale).
 _DH_FORM_TOL = 1e-7
 
 _HINGE = int(mujoco.mjtJoint.mjJNT_HINGE)
 _SLIDE = int(mujoco.mjtJoint.mjJNT_SLIDE)
-_JOINT_TYPE_NAMES = {int(mujoco.mjtJoint.mjJNT_FREE): "free", int(mujoco.mjtJoint.mjJNT_BALL):
-                     "ball", _SLIDE: "slide", _HINGE: "hinge"}
+_FREE = int(mujoco.mjtJoint.mjJNT_FREE)
+_BALL = int(mujoco.mjtJoint.mjJNT_BALL)
+_JOINT_TYPE_NAMES = {_FREE: "free", _BALL: "ball", _SLIDE: "slide", _HINGE: "hinge"}
 
 
 @dataclass
@@ -100,10 +124,18 @@ class Extraction:
     - ``explanations``: one dict per row, ``{"alpha": …, "a": …, "d": …, "theta": …}``, a
       sentence each saying how the parameter was found;
     - ``end``, ``end_kind``: the end frame's name and whether it is a ``"site"`` or ``"body"``;
-    - ``joints``: the MuJoCo joint names, in chain (and qpos) order; ``joint_types``: their
-      MuJoCo types (``"hinge"`` or ``"slide"``); ``bodies``: the bodies that carry them;
+    - ``joints``: the MuJoCo joint names, in chain order (``joint_ids`` their ids);
+      ``joint_types``: their MuJoCo types (``"hinge"`` or ``"slide"``); ``bodies``: the bodies
+      that carry them;
     - ``model``: the ``MjModel`` it was read from, ``model_name`` its name, ``end_id`` the
-      end's site or body id in it (unnamed objects are called ``#id``).
+      end's site or body id in it (unnamed objects are called ``#id``);
+    - ``qpos_adr``: the qpos address of each chain joint (q_i is ``qpos[qpos_adr[i-1]]``);
+    - ``ignored``, ``ignored_types``: the joints off the path from the world to the end (a
+      gripper's fingers) and their types; they are held at their ``qpos0`` and cannot move the
+      end;
+    - ``snapped``: a sentence per table value that was snapped to a clean number by more than
+      float noise (``"d_2 = -1.00135e-12 → 0"``); ``snap_cost``: the first-order bound on what
+      those snaps can move a frame, so that ``tolerance`` = 1e-12 + ``snap_cost``.
     """
 
     chain: Chain
@@ -116,20 +148,67 @@ class Extraction:
     model_name: str
     model: mujoco.MjModel = field(repr=False)
     end_id: int = field(repr=False)               # the end's site or body id in ``model``
+    qpos_adr: tuple[int, ...] = ()
+    joint_ids: tuple[int, ...] = field(default=(), repr=False)
+    ignored: tuple[str, ...] = ()
+    ignored_types: tuple[str, ...] = ()
+    snapped: tuple[str, ...] = ()
+    snap_cost: float = 0.0
 
-    def end_poses(self, q) -> np.ndarray:
-        """MuJoCo's pose of the end frame at each configuration: (4, 4) or (..., 4, 4)."""
+    @property
+    def tolerance(self) -> float:
+        """The check's tolerance (m and rad): 1e-12, plus what snapping can cost."""
+        return CHECK_TOL + self.snap_cost
+
+    def qpos(self, q) -> np.ndarray:
+        """MuJoCo's ``qpos`` for chain configurations ``q`` (n,) or (..., n): the model's
+        ``qpos0`` (the ignored joints' values) with the chain's joints set to ``q``."""
         q = self.chain.check_q(q)
-        flat = q.reshape(-1, self.chain.n)
+        out = np.broadcast_to(self.model.qpos0, (*q.shape[:-1], self.model.nq)).copy()
+        out[..., list(self.qpos_adr)] = q
+        return out
+
+    def _mujoco(self, q):
+        """MuJoCo at each q: end poses (N, 4, 4), the chain joints' xaxis and xanchor (N, n, 3)."""
+        q = self.chain.check_q(q)
+        flat = self.qpos(q).reshape(-1, self.model.nq)
         data = mujoco.MjData(self.model)
-        kind, idx = self.end_kind, self.end_id
-        out = np.zeros((flat.shape[0], 4, 4))
-        out[:, 3, 3] = 1.0
+        jids = list(self.joint_ids)
+        poses = np.zeros((flat.shape[0], 4, 4))
+        poses[:, 3, 3] = 1.0
+        axes = np.zeros((flat.shape[0], self.chain.n, 3))
+        anchors = np.zeros_like(axes)
         for k, qk in enumerate(flat):
             data.qpos[:] = qk
             mujoco.mj_kinematics(self.model, data)
-            out[k, :3, :3], out[k, :3, 3] = _pose_parts(data, kind, idx)
-        return out.reshape(*q.shape[:-1], 4, 4)
+            poses[k, :3, :3], poses[k, :3, 3] = _pose_parts(data, self.end_kind, self.end_id)
+            axes[k], anchors[k] = data.xaxis[jids], data.xanchor[jids]
+        return q, poses, axes, anchors
+
+    def end_poses(self, q) -> np.ndarray:
+        """MuJoCo's pose of the end frame at each configuration: (4, 4) or (..., 4, 4)."""
+        q, poses, _, _ = self._mujoco(q)
+        return poses.reshape(*q.shape[:-1], 4, 4)
+
+    def frame_errors(self, q) -> dict[str, float]:
+        """The largest errors of the (snapped) table against MuJoCo over ``q`` (n,) or (N, n):
+        ``position`` (m) and ``rotation`` (rad) of the end frame, ``axis`` (the angle from z_i
+        to joint i's ``xaxis``, rad) and ``line`` (the distance of O_i from joint i's line, m)."""
+        q, poses, axes, anchors = self._mujoco(q)
+        flat = q.reshape(-1, self.chain.n)
+        dh = self.chain.fk(flat)
+        F = self.chain.frames(flat)
+        z, o = F[:, 1:, :3, 2], F[:, 1:, :3, 3]
+        return {
+            "position": float(np.max(np.linalg.norm(dh[:, :3, 3] - poses[:, :3, 3], axis=-1))),
+            "rotation": float(np.max(rotation_angle(dh[:, :3, :3], poses[:, :3, :3]))),
+            "axis": float(np.max(np.linalg.norm(z - axes, axis=-1))),
+            "line": float(np.max(np.linalg.norm(np.cross(o - anchors, axes), axis=-1))),
+        }
+
+    def residual(self, q) -> float:
+        """The largest of :meth:`frame_errors`: the max frame error of the snapped table."""
+        return max(self.frame_errors(q).values())
 
     def errors(self, q) -> tuple[float, float]:
         """The largest position (m) and rotation (rad) error of ``chain.fk`` against MuJoCo's
@@ -148,6 +227,14 @@ class Extraction:
         lines = [
             f"model {self.model_name!r}: {n} joint{'s' if n > 1 else ''} {joints}; "
             f"end {self.end_kind} {self.end!r}",
+        ]
+        if self.ignored:
+            qpos0 = self._ignored_qpos0()
+            held = ", ".join(f"{j} ({t}) = {v}" for j, t, v in
+                             zip(self.ignored, self.ignored_types, qpos0, strict=True))
+            lines.append(f"ignored (off the path from the world to the end, held at qpos0): "
+                         f"{held}")
+        lines += [
             "",
             "DH table (modified convention, the lecture's):",
             self.chain.table(),
@@ -165,7 +252,22 @@ class Extraction:
                 start=1):
             lines.append(f"row {i}: joint {joint} ({jtype}, body {body})")
             lines.extend(f"  {row[key]}" for key in ("alpha", "a", "d", "theta"))
+        if self.snapped:
+            lines += ["", f"Snapped to clean numbers (within {CLEAN:.0e}; the check's tolerance "
+                          f"grows to {self.tolerance:.2g}):"]
+            lines.extend(f"  {text}" for text in self.snapped)
         return "\n".join(lines)
+
+    def _ignored_qpos0(self) -> list[str]:
+        """Each ignored joint's qpos0, printed (a tuple for a free or ball joint)."""
+        out = []
+        path = set(self.joint_ids)
+        for j in (j for j in range(self.model.njnt) if j not in path):
+            adr = int(self.model.jnt_qposadr[j])
+            size = {_FREE: 7, _BALL: 4}.get(int(self.model.jnt_type[j]), 1)
+            vals = [f"{v:.6g}" for v in self.model.qpos0[adr:adr + size]]
+            out.append(vals[0] if size == 1 else "(" + ", ".join(vals) + ")")
+        return out
 
 
 def chain_from_model(model_or_path, end: str | None = None, *, kind: str | None = None) -> Chain:
@@ -174,30 +276,24 @@ def chain_from_model(model_or_path, end: str | None = None, *, kind: str | None 
 
 
 def extract(model_or_path, end: str | None = None, *, kind: str | None = None) -> Extraction:
-    """Extract the modified DH table of a serial MuJoCo model by the lecture's rules.
+    """Extract the modified DH table of a MuJoCo model's path to ``end`` by the lecture's rules.
 
-    ``model_or_path`` is an ``MjModel``, a path to an MJCF file, MJCF text, an ``MjSpec`` or a
-    :class:`lab.sim.Sim`. ``end`` names the end frame: a site (tried first) or a body; ``kind``
-    (``"site"`` or ``"body"``) restricts the look-up to one of them. With ``end=None`` the
-    model's moving bodies must form one serial chain and the end is its last body with a joint.
+    ``model_or_path`` is an ``MjModel``, a path to an MJCF or URDF file, MJCF or URDF text, an
+    ``MjSpec`` or a :class:`lab.sim.Sim` (see :func:`load`). ``end`` names the end frame: a site
+    (tried first) or a body; ``kind`` (``"site"`` or ``"body"``) restricts the look-up to one of
+    them. With ``end=None`` the model's jointed bodies must form one serial chain and the end is
+    its last body with a joint; a model that branches is refused with the possible ends.
 
-    Every joint of the model must be a hinge or slide on the path from the world to ``end``, in
-    qpos order, so that ``chain.fk(q)`` is MuJoCo's end pose at ``qpos = q``. Raises
-    ``ValueError`` for a ball or free joint, a joint off that path (or branches when ``end`` is
-    None), no joints on the path, an unknown end, or a model that does not load.
+    The joints on the path from the world to ``end`` must be hinges or slides; they are the
+    chain's, in the order MuJoCo applies them, and ``chain.fk(q)`` is MuJoCo's end pose at
+    ``qpos = extraction.qpos(q)``. Joints off the path (a gripper's fingers, a free object) are
+    listed in ``ignored`` and held at their ``qpos0``. Raises ``ValueError`` for a ball or free
+    joint on the path, a branching model with ``end=None``, no joints on the path, an unknown
+    end, or a model that does not load.
     """
-    model = model_or_path.model if isinstance(model_or_path, Sim) else load_model(model_or_path)
+    model = model_or_path.model if isinstance(model_or_path, Sim) else load(model_or_path)
     if kind not in (None, "site", "body"):
         raise ValueError(f"kind must be None, 'site' or 'body'; got {kind!r}")
-    for j in range(model.njnt):
-        jtype = int(model.jnt_type[j])
-        if jtype not in (_HINGE, _SLIDE):
-            raise ValueError(
-                f"joint {_label(model, 'joint', j)} (body "
-                f"{_label(model, 'body', int(model.jnt_bodyid[j]))}) is a "
-                f"{_JOINT_TYPE_NAMES.get(jtype, str(jtype))} joint; a DH table has only hinge "
-                f"(revolute) and slide (prismatic) joints"
-            )
     if end is None:
         end_body = _last_body_of_serial_chain(model)
         end_kind, end_name, end_id = "body", _name(model, "body", end_body), end_body
@@ -207,6 +303,65 @@ def extract(model_or_path, end: str | None = None, *, kind: str | None = None) -
         end_body = int(model.site_bodyid[end_id]) if end_kind == "site" else end_id
     joints = _path_joints(model, end_body, f"{end_kind} {end_name!r}")
     return _extract(model, joints, end_kind, end_id, end_name)
+
+
+def load(source) -> mujoco.MjModel:
+    """An ``MjModel`` as :func:`lab.sim.load_model` reads it, and URDF for kinematics.
+
+    A URDF (a path ending in ``.urdf`` or text whose root element is ``<robot>``) is compiled by
+    MuJoCo (``MjModel.from_xml_string``) after two changes that extraction needs:
+
+    - ``<visual>`` and ``<collision>`` are dropped (only the kinematics is read, so meshes need
+      not exist), and massless links get a tiny mass (``boundmass``, ``boundinertia``);
+    - ``<mujoco><compiler fusestatic="false"/></mujoco>`` is added: MuJoCo otherwise fuses the
+      links attached by fixed joints into their parents (its default for URDF), which removes a
+      fixed end link such as ``tool0`` or ``ee_link``.
+
+    Settings the URDF's own ``<mujoco><compiler …/>`` gives are kept.
+    """
+    text = None
+    if isinstance(source, os.PathLike) or (
+            isinstance(source, str) and not source.lstrip().startswith("<")):
+        path = Path(source)
+        if path.suffix.lower() == ".urdf":
+            if not path.is_file():
+                raise ValueError(f"model file {str(path)!r} does not exist")
+            text = path.read_text(encoding="utf-8", errors="replace")
+            what = f"URDF file {str(path)!r}"
+    elif isinstance(source, str) and _root_tag(source) == "robot":
+        text, what = source, "the URDF text"
+    if text is None:
+        return load_model(source)
+    try:
+        robot = ET.fromstring(text)
+    except ET.ParseError as exc:
+        raise ValueError(f"{what} does not parse as XML: {exc}") from None
+    for link in robot.iter("link"):
+        for child in [c for c in link if c.tag in ("visual", "collision")]:
+            link.remove(child)
+    ext = robot.find("mujoco")
+    if ext is None:
+        ext = ET.Element("mujoco")
+        robot.insert(0, ext)
+    compiler = ext.find("compiler")
+    if compiler is None:
+        compiler = ET.SubElement(ext, "compiler")
+    for key, value in (("fusestatic", "false"), ("discardvisual", "true"),
+                       ("boundmass", "1e-6"), ("boundinertia", "1e-9")):
+        compiler.attrib.setdefault(key, value)
+    try:
+        return mujoco.MjModel.from_xml_string(ET.tostring(robot, encoding="unicode"))
+    except Exception as exc:
+        raise ValueError(f"{what} does not compile in MuJoCo: {exc}") from None
+
+
+def _root_tag(text: str) -> str | None:
+    """The root element's tag of XML text, without parsing all of it (None if unclear)."""
+    import re
+
+    m = re.search(r"<\s*([A-Za-z_][\w.-]*)", re.sub(r"<\?.*?\?>|<!--.*?-->", "", text,
+                                                    flags=re.S))
+    return m.group(1) if m else None
 
 
 # ---------------------------------------------------------------------------------- the model
@@ -258,33 +413,58 @@ def _jointed_parent(model, b: int) -> int:
 
 
 def _last_body_of_serial_chain(model) -> int:
-    """The last jointed body, after checking that the jointed bodies form one serial chain."""
+    """The last jointed body, after checking that the jointed bodies form one serial chain;
+    if they branch, ``ValueError`` names the branch and the possible ends."""
     jointed = [b for b in range(1, model.nbody) if model.body_jntnum[b] > 0]
     if not jointed:
         raise ValueError(f"model {model_name(model)!r} has no hinge or slide joints")
-    children: dict[int, int] = {}
+    children: dict[int, list[int]] = {}
     for b in jointed:
-        parent = _jointed_parent(model, b)
-        if parent in children:
-            other = children[parent]
-            where = "the world" if parent == 0 else f"body {_label(model, 'body', parent)}"
-            raise ValueError(
-                f"model {model_name(model)!r} is not a serial chain: joint "
-                f"{_label(model, 'joint', int(model.body_jntadr[b]))} (body "
-                f"{_label(model, 'body', b)}) branches off {where}, beside joint "
-                f"{_label(model, 'joint', int(model.body_jntadr[other]))} (body "
-                f"{_label(model, 'body', other)}); a DH table needs every hinge and slide joint "
-                f"on one path from the world"
-            )
-        children[parent] = b
-    b = children[0]
+        children.setdefault(_jointed_parent(model, b), []).append(b)
+    branch = next((p for p in sorted(children) if len(children[p]) > 1), None)
+    if branch is not None:
+        first, other = children[branch][:2]
+        where = "the world" if branch == 0 else f"body {_label(model, 'body', branch)}"
+        raise ValueError(
+            f"model {model_name(model)!r} is not a serial chain: joint "
+            f"{_label(model, 'joint', int(model.body_jntadr[other]))} (body "
+            f"{_label(model, 'body', other)}) branches off {where}, beside joint "
+            f"{_label(model, 'joint', int(model.body_jntadr[first]))} (body "
+            f"{_label(model, 'body', first)}); give the end (--site or --body): "
+            f"{_possible_ends(model, children)}"
+        )
+    b = children[0][0]
     while b in children:
-        b = children[b]
+        b = children[b][0]
     return b
 
 
+def _possible_ends(model, children: dict[int, list[int]]) -> str:
+    """The ends a branching model offers: the last jointed body before each branch, the last
+    jointed body of each branch and the sites beyond it."""
+    leaves = [b for kids in children.values() for b in kids if b not in children]
+    forks = [p for p in sorted(children) if p != 0 and len(children[p]) > 1]
+
+    def last_jointed(b: int) -> int:
+        while b != 0 and model.body_jntnum[b] == 0:
+            b = int(model.body_parentid[b])
+        return b
+
+    sites = [i for i in range(model.nsite) if last_jointed(int(model.site_bodyid[i])) in leaves]
+    parts = []
+    if forks:
+        parts.append("up to the branch, body " + ", ".join(_label(model, "body", b)
+                                                            for b in forks))
+    parts.append("to the end of a branch, body " + ", ".join(_label(model, "body", b)
+                                                             for b in sorted(leaves)))
+    if sites:
+        parts.append("or a site there, " + ", ".join(_label(model, "site", i) for i in sites))
+    return "possible ends are " + "; ".join(parts)
+
+
 def _path_joints(model, end_body: int, end_text: str) -> list[int]:
-    """The joint ids from the world to ``end_body``, in the order MuJoCo applies them."""
+    """The joint ids from the world to ``end_body``, in the order MuJoCo applies them; each
+    must be a hinge or a slide."""
     path = []
     b = end_body
     while b != 0:
@@ -292,25 +472,19 @@ def _path_joints(model, end_body: int, end_text: str) -> list[int]:
         b = int(model.body_parentid[b])
     joints = [j for b in reversed(path)
               for j in range(model.body_jntadr[b], model.body_jntadr[b] + model.body_jntnum[b])]
+    for j in joints:
+        jtype = int(model.jnt_type[j])
+        if jtype not in (_HINGE, _SLIDE):
+            raise ValueError(
+                f"joint {_label(model, 'joint', j)} (body "
+                f"{_label(model, 'body', int(model.jnt_bodyid[j]))}) is a "
+                f"{_JOINT_TYPE_NAMES.get(jtype, str(jtype))} joint on the path from the world to "
+                f"{end_text}; a DH table has only hinge (revolute) and slide (prismatic) joints"
+            )
     if not joints:
         raise ValueError(
             f"no hinge or slide joints on the path from the world to {end_text} in model "
             f"{model_name(model)!r}"
-        )
-    on_path = set(joints)
-    for j in range(model.njnt):
-        if j not in on_path:
-            raise ValueError(
-                f"model {model_name(model)!r} is not a serial chain ending at {end_text}: "
-                f"joint {_label(model, 'joint', j)} (body "
-                f"{_label(model, 'body', int(model.jnt_bodyid[j]))}) is not on the path from "
-                f"the world to it"
-            )
-    adr = [int(model.jnt_qposadr[j]) for j in joints]
-    if adr != list(range(len(joints))) or model.nq != len(joints):
-        raise ValueError(
-            f"the joints' qpos addresses {adr} (nq = {model.nq}) are not 0 … {len(joints) - 1} "
-            f"in chain order"
         )
     return joints
 
@@ -347,18 +521,23 @@ def _fmt_point(p: np.ndarray, tol: float) -> str:
 
 
 def _snap_length(x: float, tol: float) -> float:
-    """0 within ``tol``; else the 12-digit decimal within a few ulps (0.4, not 0.4 + 1e-16)."""
+    """A clean length: 0 or a multiple of 0.1 mm within ``tol``; else the 12-digit decimal
+    within a few ulps (0.4, not 0.4 + 1e-16)."""
     if abs(x) < tol:
         return 0.0
+    grid = float(f"{round(x / _LENGTH_GRID) * _LENGTH_GRID:.4f}")
+    if abs(grid - x) < tol:
+        return grid
     short = float(f"{x:.12g}")
     return short if abs(short - x) <= 4e-16 * max(1.0, abs(x)) else float(x)
 
 
 def _snap_angle(x: float) -> float:
-    k = round(x / (math.pi / 2))
-    if abs(x - k * math.pi / 2) < SNAP:
-        k = 2 if k == -2 else k        # π, not −π
-        return k * math.pi / 2 if k else 0.0
+    """A clean angle: a multiple of π/12 within ``CLEAN`` (π, not −π), else ``x``."""
+    k = round(x / (math.pi / 12))
+    if abs(x - k * math.pi / 12) < CLEAN:
+        k = 12 if k == -12 else k
+        return k * math.pi / 12 if k else 0.0
     return float(x)
 
 
@@ -396,8 +575,10 @@ def _classify(p1, z1, p2, z2, eps_len: float, coincide_len: float) -> _Pair:
 
 def _extract(model, joints: list[int], end_kind: str, end_id: int, end_name: str) -> Extraction:
     n = len(joints)
+    adr = [int(model.jnt_qposadr[j]) for j in joints]
     data = mujoco.MjData(model)
-    data.qpos[:] = 0.0
+    data.qpos[:] = model.qpos0                             # the ignored joints (off the path)
+    data.qpos[adr] = 0.0
     mujoco.mj_kinematics(model, data)
     p = np.array(data.xanchor[joints], dtype=float)
     z = np.array([_unit(u) for u in data.xaxis[joints]])
@@ -406,7 +587,7 @@ def _extract(model, joints: list[int], end_kind: str, end_id: int, end_name: str
     D_end[:3, :3], D_end[:3, 3] = R_end, r_end
 
     scale = max(1.0, float(np.max(np.linalg.norm(p, axis=1))), float(np.linalg.norm(r_end)))
-    eps_len, snap_len = INTERSECT_EPS * scale, SNAP * scale
+    eps_len, snap_len, noise_len = INTERSECT_EPS * scale, CLEAN * scale, SNAP * scale
 
     # Steps 2 and 3: how consecutive axes relate; the forced x directions.
     pairs = [_classify(p[k], z[k], p[k + 1], z[k + 1], eps_len, snap_len) for k in range(n - 1)]
@@ -451,6 +632,8 @@ def _extract(model, joints: list[int], end_kind: str, end_id: int, end_name: str
         F[k, 3, 3] = 1.0
 
     params = [(0.0, 0.0, 0.0, 0.0)]                       # B_0 = B_1 at q_1 = 0 (step 5)
+    snapped: list[str] = []
+    cost = 0.0
     for k in range(1, n):
         D = invert(F[k - 1]) @ F[k]
         a = float(D[0, 3])
@@ -463,8 +646,18 @@ def _extract(model, joints: list[int], end_kind: str, end_id: int, end_name: str
                 f"internal error: link transform {k + 1} is not of the DH form (misfit "
                 f"{misfit:.3g}); please report this model"
             )
-        params.append((_snap_angle(alpha), _snap_length(a, snap_len), _snap_length(d, snap_len),
-                       _snap_angle(theta)))
+        clean = (_snap_angle(alpha), _snap_length(a, snap_len), _snap_length(d, snap_len),
+                 _snap_angle(theta))
+        for name, raw, value, is_angle in zip(
+                (f"α_{k}", f"a_{k}", f"d_{k + 1}", f"θ_{k + 1}"), (alpha, a, d, theta), clean,
+                (True, False, False, True), strict=True):
+            delta = abs(math.remainder(raw - value, 2 * math.pi)) if is_angle else abs(raw - value)
+            cost += 2 * (2 * n * scale * delta if is_angle else delta)   # and the tool's
+            if delta > (SNAP if is_angle else noise_len):
+                shown = format_angle(value) if is_angle else format_length(value)
+                snapped.append(f"{name} = {float(raw)!r} → {shown} (by {delta:.3g}"
+                               f"{' rad' if is_angle else ' m'})")
+        params.append(clean)
 
     types = [int(model.jnt_type[j]) for j in joints]
     rows = []
@@ -482,6 +675,8 @@ def _extract(model, joints: list[int], end_kind: str, end_id: int, end_name: str
     chain = Chain(rows, convention="modified", base=base, tool=tool, tool_name=end_name)
 
     explanations = _explain(rows, pairs, O, snap_len, eps_len)
+    path = set(joints)
+    ignored = [j for j in range(model.njnt) if j not in path]
     return Extraction(
         chain=chain,
         explanations=tuple(explanations),
@@ -493,6 +688,12 @@ def _extract(model, joints: list[int], end_kind: str, end_id: int, end_name: str
         model_name=model_name(model),
         model=model,
         end_id=end_id,
+        qpos_adr=tuple(adr),
+        joint_ids=tuple(joints),
+        ignored=tuple(_name(model, "joint", j) for j in ignored),
+        ignored_types=tuple(_JOINT_TYPE_NAMES.get(int(model.jnt_type[j]), "?") for j in ignored),
+        snapped=tuple(snapped),
+        snap_cost=float(cost),
     )
 
 
@@ -566,7 +767,8 @@ def _explain(rows, pairs, O, snap_len: float, eps_len: float) -> list[dict[str, 
 
 
 def _format_matrix(D: np.ndarray) -> str:
-    """A 4×4 transform, one row a line, entries rounded to 6 significant digits."""
-    cells = [["0" if abs(v) < 1e-12 else f"{v:.6g}" for v in row] for row in D]
+    """A 4×4 transform, one row a line, entries rounded to 6 significant digits (and within
+    1e-9 of 0 printed as 0)."""
+    cells = [["0" if abs(v) < CLEAN else f"{v:.6g}" for v in row] for row in D]
     width = max(len(c) for row in cells for c in row)
     return "\n".join("  [" + "  ".join(c.rjust(width) for c in row) + "]" for row in cells)

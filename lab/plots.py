@@ -25,7 +25,7 @@ import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 
-from lab.dh import Chain
+from lab.dh import Chain, format_angle
 from lab.rotations import (
     cardan_xyz_rates,
     euler_zxz_rates,
@@ -38,9 +38,11 @@ from lab.transforms import check_transform
 
 __all__ = [
     "animate_gimbal_lock",
+    "dh_parameters",
     "draw_frame",
     "plot_cardan_rates",
     "plot_chain",
+    "plot_dh_parameters",
     "plot_euler_rates",
     "plot_frame_errors",
     "plot_gimbal_singular_values",
@@ -285,6 +287,335 @@ def plot_chain(chain: Chain, q, ax=None, tool: bool = True, frame_length: float 
     ax.set_title(title, fontsize=FONT["title"])
     _triad_legend(ax, [Line2D([], [], color="0.3", lw=5, label="links")])
     return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# the DH parameters drawn on the robot
+# ---------------------------------------------------------------------------------------------
+
+#: Colours of the four DH parameters in :func:`plot_dh_parameters`.
+DH_COLOURS = {"a": "tab:orange", "d": "tab:purple", "alpha": "tab:cyan", "theta": "tab:olive"}
+#: Parameters with |value| below this (m or rad) count as zero and are not drawn.
+DH_ZERO = 1e-12
+
+#: The PUMA 560's configuration (rad) and view in the ``plots`` figure and notebook 04: small
+#: non-zero θ_2, θ_3, θ_5, so that their arcs show.
+PUMA560_DH_Q = (0.0, -0.3, 0.4, 0.0, 0.5, 0.0)
+PUMA560_DH_VIEW = {"elev": 18.0, "azim": -30.0}
+
+_LABEL_BOX = {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8}
+
+
+def _unit(v) -> np.ndarray:
+    v = np.asarray(v, dtype=float)
+    n = float(np.linalg.norm(v))
+    return v / n if n > 0 else v
+
+
+def _group_points(points, tol: float) -> list[list[int]]:
+    """Indices of ``points`` grouped by coincidence (within ``tol``), in order of first index."""
+    groups: list[list[int]] = []
+    for k, p in enumerate(points):
+        for g in groups:
+            if np.linalg.norm(points[g[0]] - p) <= tol:
+                g.append(k)
+                break
+        else:
+            groups.append([k])
+    return groups
+
+
+def _dh_value_label(kind: str, i: int, value: float) -> str:
+    """The label of one DH parameter: "$a_{1}$ = 0.4 m", "$\\alpha_{1}$ = −π/2", …"""
+    symbol = {"a": "a", "d": "d", "alpha": r"\alpha", "theta": r"\theta"}[kind]
+    if kind in ("a", "d"):
+        return f"${symbol}_{{{i}}}$ = {value:.4g} m".replace("-", "−")
+    return f"${symbol}_{{{i}}}$ = {format_angle(value)}".replace("-", "−") + (
+        "" if "π" in format_angle(value) or format_angle(value) == "0" else " rad")
+
+
+def dh_parameters(chain: Chain, q=None) -> list[dict]:
+    """The geometry :func:`plot_dh_parameters` draws, row by row (i = 1 … n), in the world frame.
+
+    ``chain`` in the modified convention (a standard chain is converted with
+    :meth:`lab.dh.Chain.to_modified` first). For row i, with the frames ᵂD_{i-1}, ᵂD_i of
+    :meth:`lab.dh.Chain.frames` at ``q`` (default 0): ``alpha``, ``a``, ``d``, ``theta`` (the
+    values at q: θ_i = θ offset + q_i for a revolute joint, d_i = d offset + q_i for a prismatic
+    one); ``o_prev``, ``o`` the origins of B_{i-1} and B_i; ``m``, the foot of the common normal
+    on z_i, ``o_prev`` + a_{i-1} x_{i-1} (so the a_{i-1} segment runs from ``o_prev`` to ``m``
+    along x_{i-1} and the d_i segment from ``m`` to ``o`` along z_i); ``x_prev``, ``y_prev``,
+    ``z_prev``, ``x``, ``z``: the frames' unit axes.
+    """
+    if chain.convention != "modified":
+        chain = chain.to_modified()
+    q = np.zeros(chain.n) if q is None else chain.check_q(q)
+    F = chain.frames(q)
+    rows = []
+    for i, (row, qi) in enumerate(zip(chain.rows, q, strict=True), start=1):
+        P, D = F[i - 1], F[i]
+        theta = row.theta + (qi if row.revolute else 0.0)
+        d = row.d + (0.0 if row.revolute else qi)
+        rows.append({
+            "i": i, "alpha": row.alpha, "a": row.a, "d": float(d), "theta": float(theta),
+            "joint": row.joint, "o_prev": P[:3, 3].copy(), "o": D[:3, 3].copy(),
+            "m": P[:3, 3] + row.a * P[:3, 0], "x_prev": P[:3, 0].copy(),
+            "y_prev": P[:3, 1].copy(), "z_prev": P[:3, 2].copy(), "x": D[:3, 0].copy(),
+            "z": D[:3, 2].copy(),
+        })
+    return rows
+
+
+@_styled
+def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = None,
+                       axis_length: float | None = None, arc_radius: float | None = None,
+                       table: bool = True, elev: float = 24.0, azim: float = -58.0):
+    """The DH parameters drawn on the robot: frames, joint axes, common normals, a, d, α, θ.
+
+    The **modified** (lecture, Craig) convention. A standard chain is first converted with
+    :meth:`lab.dh.Chain.to_modified` (the same robot and fk; its frames are the modified ones,
+    B_i on joint i's axis), and the title says so. At ``q`` (default 0), with the frames of
+    :meth:`lab.dh.Chain.frames` (see :func:`dh_parameters` for the geometry):
+
+    - every joint axis z_i (i = 1 … n) as a long thin dash-dotted blue line through B_i's origin,
+      labelled "z_i (joint i)"; every frame B_0 … B_n as a triad (x red, y green, z blue) with
+      its x and z tips labelled;
+    - a_{i-1} (orange) as a labelled segment along x_{i-1}, the common normal from z_{i-1} to
+      z_i, from B_{i-1}'s origin to its foot on z_i; d_i (purple) as a labelled segment along
+      z_i from that foot to B_i's origin;
+    - α_{i-1} (cyan) as a labelled arc about x_{i-1} from z_{i-1} to z_i (at the foot on z_i),
+      θ_i (olive) as a labelled arc about z_i from x_{i-1} (drawn dashed there) to x_i (at B_i's
+      origin);
+    - parameters that are zero (|value| < 1e-12) are not drawn; with ``table=True`` every value
+      is listed in a table beside the axes.
+
+    Frames whose origins coincide (the RRR's B_0 = B_1 = B_2) get one grouped label,
+    "B_0 = B_1 = B_2", and their triads are drawn nested (shorter for later frames) so each
+    stays visible; axis tips that coincide share one label ("x_0, x_1").
+
+    Each drawn artist has a gid: "a_{i-1}", "d_i", "alpha_{i-1}", "theta_i" on the segments and
+    arcs (Line3D) and "label:…" on their Text; "joint_axis_i"; "frames:B0=B1=B2" (a group) or
+    "frame:B3" on the frame labels. ``axis_length`` is the half-length of the joint axis lines
+    (m, default 0.6 of the chain's size), ``arc_radius`` the arcs' radius (default 0.14 of it).
+    Returns the Figure.
+    """
+    if not isinstance(chain, Chain):
+        raise ValueError(f"chain must be a lab.dh.Chain; got {type(chain).__name__}")
+    converted = chain.convention != "modified"
+    mod = chain.to_modified() if converted else chain
+    q = np.zeros(mod.n) if q is None else mod.check_q(q)
+    if q.ndim != 1:
+        raise ValueError(f"plot_dh_parameters takes one configuration q of shape ({mod.n},); "
+                         f"got shape {q.shape}")
+    rows = dh_parameters(mod, q)
+    F = mod.frames(q)
+    origins = F[:, :3, 3]
+    points = np.vstack([origins, [r["m"] for r in rows]])
+    size = float(np.max(np.ptp(points, axis=0)))
+    if size < 1e-9:
+        size = 0.5
+    half = 0.6 * size if axis_length is None else float(axis_length)
+    radius = 0.14 * size if arc_radius is None else float(arc_radius)
+    triad = 0.22 * size
+    tol = 1e-9 * max(size, 1.0)
+
+    if ax is None:
+        fig = plt.figure(figsize=(13.0, 8.5))
+        ax = fig.add_axes((0.0, 0.0, 0.68 if table else 1.0, 0.92), projection="3d")
+    else:
+        _require_3d(ax)
+        fig = ax.figure
+    ax.computed_zorder = False
+    labels: list[tuple[np.ndarray, str, dict]] = []
+
+    def put(x, y, z, text, **kw):
+        labels.append((np.array([x, y, z], dtype=float), text, kw))
+
+    arc_centres: list[np.ndarray] = []
+
+    def arc_scale(centre) -> float:
+        """Arcs around one point get larger radii, so that none hides another."""
+        k = sum(np.linalg.norm(c - centre) <= tol for c in arc_centres)
+        arc_centres.append(centre)
+        return 1.0 + 0.45 * k
+
+    # joint axes z_1 … z_n: long thin lines
+    for r in rows:
+        i, o, z = r["i"], r["o"], r["z"]
+        ends = np.array([o - half * z, o + half * z])
+        ax.plot(*ends.T, color="tab:blue", lw=1.4, ls="-.", alpha=0.8, zorder=1,
+                gid=f"joint_axis_{i}")
+        put(*(o + 1.06 * half * z), f"$z_{{{i}}}$ (joint {i})", color="tab:blue",
+                fontsize=FONT["text"], ha="center", va="center", zorder=10,
+                gid=f"label:joint_axis_{i}")
+
+    # frames: triads, nested where origins coincide, one grouped label per group
+    groups = _group_points(origins, tol)
+    tips: list[tuple[np.ndarray, str, str]] = []
+    for g in groups:
+        for rank, k in enumerate(g):
+            length = triad * (1.0 - 0.22 * rank) if len(g) > 1 else triad
+            D = F[k]
+            for axis, colour in enumerate(AXIS_COLOURS):
+                ax.quiver(*D[:3, 3], *(D[:3, axis] * length), color=colour,
+                          linewidth=2.6 if axis != 1 else 1.6, arrow_length_ratio=0.15,
+                          alpha=1.0 if axis != 1 else 0.6, zorder=3)
+            tips.append((D[:3, 3] + 1.12 * length * D[:3, 0], "x", str(k)))
+            tips.append((D[:3, 3] + 1.12 * length * D[:3, 2], "z", str(k)))
+        names = [f"B{k}" for k in g]
+        o = origins[g[0]]
+        away = _unit(o - points.mean(axis=0))
+        if np.linalg.norm(away) < 0.5:
+            away = np.array([0.0, 0.0, -1.0])
+        offset = -0.35 * triad * _unit(F[g[0]][:3, :3].sum(axis=1)) + 0.15 * triad * away
+        text = " = ".join(_tex(n) for n in names)
+        put(*(o + offset), text, fontsize=FONT["label"], fontweight="bold", ha="center",
+                va="center", zorder=11, bbox=_LABEL_BOX,
+                gid=("frames:" if len(g) > 1 else "frame:") + "=".join(names))
+    ax.scatter(*origins.T, color="black", s=28, depthshade=False, zorder=4)
+    tip_points = np.array([t[0] for t in tips])
+    for g in _group_points(tip_points, 0.05 * triad):
+        letter = tips[g[0]][1]
+        same = [tips[k] for k in g if tips[k][1] == letter]
+        label = ", ".join(f"{letter}_{{{t[2]}}}" for t in same)
+        colour = AXIS_COLOURS[0] if letter == "x" else AXIS_COLOURS[2]
+        put(*tips[g[0]][0], f"${label}$", color=colour, fontsize=FONT["tick"],
+                ha="center", va="center", zorder=9, gid=f"tip:{label}")
+
+    # a_{i-1}, d_i segments; α_{i-1}, θ_i arcs
+    t = np.linspace(0.0, 1.0, 41)[:, None]
+    for r in rows:
+        i, m, o, o_prev = r["i"], r["m"], r["o"], r["o_prev"]
+        if abs(r["a"]) >= DH_ZERO:
+            seg = np.array([o_prev, m])
+            ax.plot(*seg.T, color=DH_COLOURS["a"], lw=5, solid_capstyle="round", zorder=5,
+                    gid=f"a_{i - 1}")
+            side = -0.09 * size * r["z_prev"]
+            put(*(0.5 * (o_prev + m) + side), _dh_value_label("a", i - 1, r["a"]),
+                    color=DH_COLOURS["a"], fontsize=FONT["label"], ha="center", va="center",
+                    zorder=12, bbox=_LABEL_BOX, gid=f"label:a_{i - 1}")
+        if abs(r["d"]) >= DH_ZERO:
+            seg = np.array([m, o])
+            ax.plot(*seg.T, color=DH_COLOURS["d"], lw=5, solid_capstyle="round", zorder=5,
+                    gid=f"d_{i}")
+            side = 0.09 * size * r["x"]
+            put(*(0.5 * (m + o) + side), _dh_value_label("d", i, r["d"]),
+                    color=DH_COLOURS["d"], fontsize=FONT["label"], ha="center", va="center",
+                    zorder=12, bbox=_LABEL_BOX, gid=f"label:d_{i}")
+        if abs(r["alpha"]) >= DH_ZERO:
+            # Rot_x(α) turns z_{i-1} into cos α z_{i-1} − sin α y_{i-1} = z_i
+            ang = r["alpha"] * t
+            rad = radius * arc_scale(m)
+            arc = m + rad * (np.cos(ang) * r["z_prev"] - np.sin(ang) * r["y_prev"])
+            ax.plot(*arc.T, color=DH_COLOURS["alpha"], lw=3.5, zorder=6, gid=f"alpha_{i - 1}")
+            ax.plot(*np.array([m, m + 1.1 * rad * r["z_prev"]]).T, color="tab:blue",
+                    lw=1.2, ls=":", zorder=2, gid=f"alpha_ref_{i - 1}")
+            _arc_head(ax, arc, DH_COLOURS["alpha"])
+            mid = m + (rad + 0.45 * radius) * _unit(arc[20] - m)
+            put(*mid, _dh_value_label("alpha", i - 1, r["alpha"]),
+                    color=DH_COLOURS["alpha"], fontsize=FONT["label"], ha="center",
+                    va="center", zorder=12, bbox=_LABEL_BOX, gid=f"label:alpha_{i - 1}")
+        if abs(r["theta"]) >= DH_ZERO:
+            # Rot_z(θ) turns x_{i-1} (⊥ z_i) into cos θ x_{i-1} + sin θ (z_i × x_{i-1}) = x_i
+            ang = r["theta"] * t
+            w = np.cross(r["z"], r["x_prev"])
+            rad = 1.2 * radius * arc_scale(o)
+            arc = o + rad * (np.cos(ang) * r["x_prev"] + np.sin(ang) * w)
+            ax.plot(*arc.T, color=DH_COLOURS["theta"], lw=3.5, zorder=6, gid=f"theta_{i}")
+            ax.plot(*np.array([o, o + 1.1 * rad * r["x_prev"]]).T, color="tab:red",
+                    lw=1.4, ls="--", zorder=2, gid=f"theta_ref_{i}")
+            _arc_head(ax, arc, DH_COLOURS["theta"])
+            mid = o + (rad + 0.45 * radius) * _unit(arc[20] - o)
+            put(*mid, _dh_value_label("theta", i, r["theta"]),
+                    color=DH_COLOURS["theta"], fontsize=FONT["label"], ha="center",
+                    va="center", zorder=12, bbox=_LABEL_BOX, gid=f"label:theta_{i}")
+
+    extent = np.vstack([points, *[[r["o"] + half * r["z"], r["o"] - half * r["z"]]
+                                  for r in rows]])
+    _equal_3d(ax, extent, margin=0.05 * size)
+    _label_3d(ax)
+    ax.view_init(elev=elev, azim=azim)
+    _place_labels(ax, labels, step=0.07 * size)
+    if title is None:
+        values = ", ".join(f"{v:.3g}" for v in q)
+        unit = "rad" if all(r.revolute for r in mod.rows) else "rad and m"
+        source = " (converted from a standard table)" if converted else ""
+        title = f"Modified DH parameters{source} at q = ({values}) {unit}"
+    ax.set_title(title, fontsize=FONT["title"])
+    handles = [Line2D([], [], color=DH_COLOURS["a"], lw=5, label=r"$a_{i-1}$ along $x_{i-1}$"),
+               Line2D([], [], color=DH_COLOURS["d"], lw=5, label=r"$d_i$ along $z_i$"),
+               Line2D([], [], color=DH_COLOURS["alpha"], lw=3.5,
+                      label=r"$\alpha_{i-1}$ about $x_{i-1}$"),
+               Line2D([], [], color=DH_COLOURS["theta"], lw=3.5,
+                      label=r"$\theta_i$ about $z_i$"),
+               Line2D([], [], color="tab:blue", lw=1.4, ls="-.", label="joint axis $z_i$")]
+    ax.legend(handles=handles, loc="upper left", fontsize=FONT["legend"], framealpha=0.9)
+    if table:
+        _dh_table_text(fig, rows, ax)
+    return fig
+
+
+def _place_labels(ax, labels, step: float) -> None:
+    """Write 3-D labels where they do not cover one another on the screen.
+
+    Every label is first drawn at its preferred point (one Agg draw gives each label's size in
+    pixels and the axes' projection); a label whose box overlaps one already placed moves to the
+    first of a few points around its preferred one (up, down and sideways in the world,
+    ``step`` metres apart) where it is clear. Longer labels are placed first.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from mpl_toolkits.mplot3d import proj3d
+
+    texts = [ax.text(*pos, text, **kw) for pos, text, kw in labels]
+    fig = ax.figure
+    canvas = fig.canvas if hasattr(fig.canvas, "get_renderer") else FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    sizes = []
+    for t in texts:
+        bb = t.get_window_extent(renderer)
+        sizes.append((bb.width / 2 + 3, bb.height / 2 + 2))
+
+    def screen(p):
+        x, y, _ = proj3d.proj_transform(*p, ax.M)
+        return np.asarray(ax.transData.transform((x, y)))
+
+    dirs = [np.array(v, dtype=float) for v in
+            ((0, 0, 1), (0, 0, -1), (1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0))]
+    placed: list[tuple[np.ndarray, tuple[float, float]]] = []
+    for k in sorted(range(len(labels)), key=lambda k: -len(labels[k][1])):
+        pos = labels[k][0]
+        w, h = sizes[k]
+        candidates = [pos] + [pos + j * step * d for j in (1, 2, 3, 4) for d in dirs]
+        best = pos
+        for c in candidates:
+            xy = screen(c)
+            if all(abs(xy[0] - p[0]) > w + pw or abs(xy[1] - p[1]) > h + ph
+                   for p, (pw, ph) in placed):
+                best = c
+                break
+        placed.append((screen(best), (w, h)))
+        texts[k].set_position_3d(best)
+
+
+def _arc_head(ax, arc, colour) -> None:
+    """A small arrowhead at the end of an arc (the sense of the angle)."""
+    tangent = arc[-1] - arc[-4]
+    ax.quiver(*arc[-4], *tangent, color=colour, linewidth=3.5, arrow_length_ratio=1.0,
+              zorder=6)
+
+
+def _dh_table_text(fig, rows, ax) -> None:
+    """Every row's values (the zeros too) as a monospace table beside the 3-D axes."""
+    lines = [f"{'i':>2}  {'α_{i-1}':>8}  {'a_{i-1}':>8}  {'d_i':>8}  {'θ_i':>8}"]
+    for r in rows:
+        lines.append(f"{r['i']:>2}  {format_angle(r['alpha']):>8}  {r['a']:>8.4g}  "
+                     f"{r['d']:>8.4g}  {format_angle(r['theta']):>8}")
+    text = ("\n".join(lines).replace("-", "−")
+            + "\n\nlengths in m, angles in rad;\nzeros are not drawn")
+    x = 0.70 if ax.get_position().x1 < 0.9 else 0.02
+    fig.text(x, 0.5, text, family="monospace", fontsize=FONT["text"], va="center",
+             ha="left", gid="dh_table",
+             bbox={"boxstyle": "round,pad=0.5", "fc": "0.96", "ec": "0.6"})
 
 
 # ---------------------------------------------------------------------------------------------
@@ -719,7 +1050,9 @@ FORMATS = ("png", "svg", "pdf")
 def save_all(out_dir, formats=("png", "svg")) -> list[Path]:
     """Write every figure of this module into ``out_dir``; returns the paths written.
 
-    The RRR at the lecture's q = (π/6, −π/4, π/3) with B_0 … B_3 and P; the Euler Z-X-Z and
+    The RRR at the lecture's q = (π/6, −π/4, π/3) with B_0 … B_3 and P; the DH parameters drawn
+    on the RRR (at that q) and on the PUMA 560 (d ≠ 0 and skew axes, at :data:`PUMA560_DH_Q`),
+    by :func:`plot_dh_parameters`; the Euler Z-X-Z and
     Cardan X-Y-Z rates; both gimbals' singular values; the RRR's workspace; the RRR's frame
     errors against MuJoCo over 2000 random configurations (one figure per format each), and
     the Z-X-Z gimbal-lock GIF.
@@ -743,6 +1076,9 @@ def save_all(out_dir, formats=("png", "svg")) -> list[Path]:
 
     figures = [
         ("rrr_chain", lambda: plot_chain(rrr, robots.RRR_Q)),
+        ("rrr_dh_parameters", lambda: plot_dh_parameters(rrr, robots.RRR_Q)),
+        ("puma560_dh_parameters",
+         lambda: plot_dh_parameters(robots.puma560(), PUMA560_DH_Q, **PUMA560_DH_VIEW)),
         ("euler_zxz_rates", plot_euler_rates),
         ("cardan_xyz_rates", plot_cardan_rates),
         ("gimbal_zxz_singular_values", lambda: plot_gimbal_singular_values(None, "zxz")),

@@ -29,7 +29,8 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["available_backend", "free_camera", "render", "save_png"]
+__all__ = ["available_backend", "free_camera", "joint_axis_lines", "render", "save_png",
+           "site_group_labels", "site_groups"]
 
 #: Backends tried, in order, when MUJOCO_GL is not set.
 CANDIDATES = ("egl", "osmesa")
@@ -209,14 +210,22 @@ def _size(value, name: str) -> int:
 
 
 def render(model, q=None, width: int = 640, height: int = 480, frames: bool = True,
-           camera=None, labels: bool = False, frame_scale: float = 1.0) -> np.ndarray:
+           camera=None, labels: bool = False, frame_scale: float = 1.0,
+           joint_axes: bool = False, joint_axis_length: float | None = None) -> np.ndarray:
     """An offscreen picture of ``model`` at ``q``: an (height, width, 3) uint8 RGB array.
 
     - ``model``: a path to an MJCF file, MJCF text, an ``MjModel`` or a :class:`lab.sim.Sim`;
     - ``q``: the joint coordinates (qpos, shape (nq,); radians for hinges, metres for slides),
       default the model's reference configuration qpos0;
     - ``frames``: draw every site as an RGB triad (x red, y green, z blue);
-    - ``labels``: also write each site's name beside it;
+    - ``labels``: also write each site's name beside it; sites that coincide (the RRR's B_0,
+      B_1 and B_2 at the shoulder) share one label, "B0 = B1 = B2" (:func:`site_groups`);
+    - ``joint_axes``: draw each hinge or slide joint's axis as a thin line through its anchor,
+      numbered "joint 1" … in the model's joint order (MuJoCo's ``xanchor`` and ``xaxis`` at
+      ``q``): hinges yellow, slides magenta (a shorter, thicker line, so that a slide on a
+      hinge's line still shows); axes on one line share a label ("joints 3 = 4");
+      ``joint_axis_length`` is each line's half-length (m, default 0.45 of the model's radius
+      at ``q``);
     - ``frame_scale``: scales the triads' length and width (MuJoCo's ``vis.scale.framelength``
       and ``framewidth``, in units of the model's mean size);
     - ``camera``: None (:func:`free_camera` at ``q``, looking at the whole model), a dict of
@@ -242,6 +251,11 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
     scale = float(frame_scale)
     if not (np.isfinite(scale) and scale > 0):
         raise ValueError(f"frame_scale must be a positive number; got {frame_scale!r}")
+    if joint_axis_length is not None and not (
+            isinstance(joint_axis_length, int | float) and not isinstance(joint_axis_length, bool)
+            and np.isfinite(joint_axis_length) and joint_axis_length > 0):
+        raise ValueError(f"joint_axis_length must be a positive number of metres; "
+                         f"got {joint_axis_length!r}")
     bigger = width > m.vis.global_.offwidth or height > m.vis.global_.offheight
     if bigger or scale != 1.0:
         m = copy.copy(m)  # a larger buffer or other triads, without touching the caller's model
@@ -253,8 +267,6 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
     option = mujoco.MjvOption()
     if frames:
         option.frame = mujoco.mjtFrame.mjFRAME_SITE
-    if labels:
-        option.label = mujoco.mjtLabel.mjLABEL_SITE
     try:
         context = _gl_context_class(backend)(width, height)
         context.make_current()
@@ -267,6 +279,10 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
         mjr = mujoco.MjrContext(m, mujoco.mjtFontScale.mjFONTSCALE_150)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, mjr)
         mujoco.mjv_updateScene(m, data, option, None, cam, mujoco.mjtCatBit.mjCAT_ALL, scene)
+        if joint_axes:
+            _add_joint_axes(m, data, scene, joint_axis_length)
+        if labels:
+            _add_site_labels(m, data, scene)
         viewport = mujoco.MjrRect(0, 0, width, height)
         mujoco.mjr_render(viewport, scene, mjr)
         image = np.empty((height, width, 3), dtype=np.uint8)
@@ -276,6 +292,116 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
             mjr.free()
         context.free()
     return np.ascontiguousarray(image[::-1])  # OpenGL's rows run bottom to top
+
+
+#: Colours (RGBA) of the joint axes ``render(..., joint_axes=True)`` draws.
+JOINT_AXIS_RGBA = {"hinge": (1.0, 0.8, 0.0, 1.0), "slide": (0.9, 0.1, 0.9, 1.0)}
+
+
+def site_groups(model, data, tol: float = 1e-9) -> list[list[int]]:
+    """The model's sites grouped by where they are in ``data`` (within ``tol`` m): lists of site
+    ids, in id order; a group of several is a set of coinciding frames (B_0 = B_1 = B_2)."""
+    groups: list[list[int]] = []
+    for k in range(model.nsite):
+        for g in groups:
+            if np.linalg.norm(data.site_xpos[g[0]] - data.site_xpos[k]) <= tol:
+                g.append(k)
+                break
+        else:
+            groups.append([k])
+    return groups
+
+
+def site_group_labels(model, data, tol: float = 1e-9) -> list[str]:
+    """One label per :func:`site_groups` group: the names joined by " = " ("B0 = B1 = B2")."""
+    import mujoco
+
+    def name(k):
+        return mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_SITE, k) or f"site {k}"
+
+    return [" = ".join(name(k) for k in g) for g in site_groups(model, data, tol)]
+
+
+def joint_axis_lines(model, data, half_length: float | None = None):
+    """The lines ``render(..., joint_axes=True)`` draws: (number, joint type, anchor, axis, from,
+    to) for each hinge and slide joint, numbered from 1 in the model's joint order, from
+    MuJoCo's ``data.xanchor`` and ``data.xaxis`` (world frame, m)."""
+    import mujoco
+
+    if half_length is None:
+        half_length = 0.45 * _extent(model, data)[1]
+    kinds = {int(mujoco.mjtJoint.mjJNT_HINGE): "hinge", int(mujoco.mjtJoint.mjJNT_SLIDE): "slide"}
+    lines, number = [], 0
+    for j in range(model.njnt):
+        kind = kinds.get(int(model.jnt_type[j]))
+        if kind is None:
+            continue  # free and ball joints have no single axis
+        number += 1
+        anchor, axis = data.xanchor[j].copy(), data.xaxis[j].copy()
+        lines.append((number, kind, anchor, axis, anchor - half_length * axis,
+                      anchor + half_length * axis))
+    return lines
+
+
+def _new_geom(scene):
+    if scene.ngeom >= scene.maxgeom:
+        return None
+    geom = scene.geoms[scene.ngeom]
+    scene.ngeom += 1
+    return geom
+
+
+def _add_joint_axes(model, data, scene, half_length) -> None:
+    import mujoco
+
+    radius = _extent(model, data)[1]
+    width = 0.01 * radius
+    if half_length is None:
+        half_length = 0.45 * radius
+    lines = joint_axis_lines(model, data, half_length)
+    tags: list[tuple[np.ndarray, list[int], np.ndarray]] = []  # label place, numbers, colour
+    for number, kind, _, axis, start, end in lines:
+        rgba = np.array(JOINT_AXIS_RGBA[kind], dtype=np.float32)
+        geom = _new_geom(scene)
+        if geom is None:
+            return
+        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3),
+                            np.eye(3).ravel(), rgba)
+        if kind == "slide":  # a shorter, thicker sleeve: visible on a hinge's line too
+            anchor = 0.5 * (start + end)
+            mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, 1.8 * width,
+                                 anchor - 0.7 * (anchor - start), anchor + 0.7 * (end - anchor))
+        else:
+            mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, width, start, end)
+        where = end + 0.04 * radius * axis
+        for place, numbers, _ in tags:  # axes on one line (PUMA's z_4, z_6) share a label
+            if np.linalg.norm(place - where) <= 1e-9 * max(radius, 1.0):
+                numbers.append(number)
+                break
+        else:
+            tags.append((where, [number], rgba))
+    for where, numbers, rgba in tags:
+        label = _new_geom(scene)
+        if label is None:
+            return
+        mujoco.mjv_initGeom(label, mujoco.mjtGeom.mjGEOM_LABEL, np.zeros(3), where,
+                            np.eye(3).ravel(), rgba)
+        label.label = (f"joint {numbers[0]}" if len(numbers) == 1
+                       else "joints " + " = ".join(map(str, numbers)))
+
+
+def _add_site_labels(model, data, scene) -> None:
+    import mujoco
+
+    groups = site_groups(model, data)
+    for g, text in zip(groups, site_group_labels(model, data), strict=True):
+        geom = _new_geom(scene)
+        if geom is None:
+            return
+        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_LABEL, np.zeros(3),
+                            data.site_xpos[g[0]].copy(), np.eye(3).ravel(),
+                            np.ones(4, dtype=np.float32))
+        geom.label = text
 
 
 def save_png(image, path) -> Path:

@@ -4,13 +4,16 @@ Oracles, named in each docstring: **MuJoCo** (the end pose ``site_xpos``/``site_
 ``xpos``/``xmat`` and the joint axes ``xaxis``/``xanchor`` that ``mj_kinematics`` computes at
 ``qpos = q``), **the lecture's table** (the RRR case study), a **hand derivation** written in the
 docstring for the small inline models, or a **property** (round trips, fixed points, messages).
-Tolerances are absolute: 1e-12 m and rad for poses, as the lab asks.
+Tolerances are absolute: 1e-12 m and rad for poses, as the lab asks. For models that branch,
+MuJoCo's ``qpos`` is ``qpos0`` with the path's joints (looked up by name in MuJoCo) set to q;
+URDF files are compared with MuJoCo's own compilation of the URDF (``MjModel.from_xml_path``).
 """
 
 from __future__ import annotations
 
 import math
 import os
+import re
 
 import mujoco
 import numpy as np
@@ -36,17 +39,27 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # ---------------------------------------------------------------------------------------------
 
 
-def mujoco_state(model: mujoco.MjModel, end: str, Q: np.ndarray):
-    """MuJoCo at each q of Q: the end pose (site, else body) and every joint's world axis and
-    anchor, straight from MjData (no lab code)."""
+def joint_ids(model: mujoco.MjModel, names) -> list[int]:
+    """MuJoCo's ids of the named joints (``#3`` is the unnamed joint 3)."""
+    return [int(n[1:]) if n.startswith("#") else
+            mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n) for n in names]
+
+
+def mujoco_state(model: mujoco.MjModel, end: str, Q: np.ndarray, joints=None):
+    """MuJoCo at each q of Q: the end pose (site, else body) and the world axis and anchor of
+    each of ``joints`` (names; default all), straight from MjData (no lab code). ``qpos`` is
+    MuJoCo's ``qpos0`` with those joints' entries set to q."""
     data = mujoco.MjData(model)
     site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, end)
     body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, end)
+    jids = list(range(model.njnt)) if joints is None else joint_ids(model, joints)
+    adr = [int(model.jnt_qposadr[j]) for j in jids]
     poses = np.zeros((len(Q), 4, 4))
-    axes = np.zeros((len(Q), model.njnt, 3))
-    anchors = np.zeros((len(Q), model.njnt, 3))
+    axes = np.zeros((len(Q), len(jids), 3))
+    anchors = np.zeros((len(Q), len(jids), 3))
     for k, q in enumerate(Q):
-        data.qpos[:] = q
+        data.qpos[:] = model.qpos0
+        data.qpos[adr] = q
         mujoco.mj_kinematics(model, data)
         if site >= 0:
             poses[k, :3, :3] = data.site_xmat[site].reshape(3, 3)
@@ -55,7 +68,7 @@ def mujoco_state(model: mujoco.MjModel, end: str, Q: np.ndarray):
             poses[k, :3, :3] = data.xmat[body].reshape(3, 3)
             poses[k, :3, 3] = data.xpos[body]
         poses[k, 3, 3] = 1.0
-        axes[k], anchors[k] = data.xaxis, data.xanchor
+        axes[k], anchors[k] = data.xaxis[jids], data.xanchor[jids]
     return poses, axes, anchors
 
 
@@ -63,7 +76,7 @@ def assert_matches_mujoco(result: Extraction, Q: np.ndarray, tol: float = TOL) -
     """fk(q) = MuJoCo's end pose, and frame B_i's z axis is joint i's axis (direction and line),
     at every q of Q. Returns the largest error seen."""
     chain = result.chain
-    poses, axes, anchors = mujoco_state(result.model, result.end, Q)
+    poses, axes, anchors = mujoco_state(result.model, result.end, Q, result.joints)
     K = chain.fk(Q)
     pos = np.linalg.norm(K[:, :3, 3] - poses[:, :3, 3], axis=-1)
     rot = rotation_angle(K[:, :3, :3], poses[:, :3, :3])
@@ -144,8 +157,9 @@ def test_rrr_every_input_form_and_the_default_end(rrr_xml_path, rrr_xml):
     assert_matches_mujoco(default, random_q(np.random.default_rng(2), 3))
     body = extract(rrr_xml_path, "link3", kind="body")
     assert body.end_kind == "body" and body.end == "link3"
-    with pytest.raises(ValueError, match=r"joint 'q3' \(body 'link3'\) is not on the path"):
-        extract(rrr_xml_path, "B2")
+    short = extract(rrr_xml_path, "B2")             # joint 3 is beyond the end: ignored
+    assert short.joints == ("q1", "q2") and short.ignored == ("q3",)
+    assert_matches_mujoco(short, random_q(np.random.default_rng(5), 2))
 
 
 def test_panda_published_table_round_trip():
@@ -445,18 +459,20 @@ def test_round_trip_random_chains(robot):
     """Oracle: MuJoCo on the MJCF that lab.mjcf.mjcf_from_chain writes for a random chain
     (1–8 joints, mixed revolute/prismatic, exact zeros, parallel, coincident and intersecting
     axes, both conventions, random base, tool and body frames that are not DH frames): fk and
-    every z_i agree at 40 random q to 1e-12. Property: the extracted table is a fixed point
-    (extracting the MJCF of the extracted chain gives the same rows)."""
+    every z_i agree at 40 random q to 1e-12, or to ``result.tolerance`` when a value within
+    1e-9 of a clean number was snapped (hypothesis finds θ = 1e-12). Property: the extracted
+    table is a fixed point (extracting the MJCF of the extracted chain gives the same rows)."""
     chain, body_frames, seed = robot
     end = "T" if chain.tool is not None else f"B{chain.n}"
     xml = mjcf_from_chain(chain, body_frames=body_frames)
     result = extract(xml, end)
     rng = np.random.default_rng(seed)
-    assert_matches_mujoco(result, random_q(rng, chain.n, N=40))
+    tol = TOL if not result.snapped else result.tolerance
+    assert_matches_mujoco(result, random_q(rng, chain.n, N=40), tol=tol)
     # The original chain is a second oracle for fk (MuJoCo already agrees with it).
     Q = rng.uniform(-PI, PI, (10, chain.n))
     np.testing.assert_allclose(result.chain.fk(Q), chain.fk(Q) if chain.tool is not None
-                               else chain.frames(Q)[:, -1], rtol=0, atol=1e-12)
+                               else chain.frames(Q)[:, -1], rtol=0, atol=tol)
 
     renamed = Chain(result.chain.rows, base=result.chain.base, tool=result.chain.tool,
                     tool_name="T")                   # (B1 … Bn are mjcf_from_chain's own sites)
@@ -482,6 +498,263 @@ def test_single_joint_and_all_prismatic():
             testing.random_rigid(rng, (len(rows),)))), "T")
         assert result.chain.rows[0] == DHRow(joint=rows[0].joint)
         assert_matches_mujoco(result, random_q(rng, len(rows)))
+
+
+# ---------------------------------------------------------------------------------------------
+# Real models: a gripper branch, URDF files, clean numbers
+# ---------------------------------------------------------------------------------------------
+
+# MuJoCo Menagerie's Franka Panda (franka_emika_panda/panda.xml), kinematics only: the arm's
+# bodies, joints and poses as there (primitive geoms instead of meshes), the hand on link8, two
+# finger slides branching off it, plus a site on each fingertip; finger 2 has ref = 0.01.
+PANDA_GRIPPER = """
+<mujoco model="panda_gripper">
+  <default>
+    <joint axis="0 0 1"/>
+    <geom size="0.03"/>
+    <default class="finger"><joint type="slide" axis="0 1 0" range="0 0.04"/></default>
+  </default>
+  <worldbody>
+    <body name="link0">
+      <geom size="0.05"/>
+      <body name="link1" pos="0 0 0.333">
+        <joint name="joint1"/><geom/>
+        <body name="link2" quat="1 -1 0 0">
+          <joint name="joint2" range="-1.7628 1.7628"/><geom/>
+          <body name="link3" pos="0 -0.316 0" quat="1 1 0 0">
+            <joint name="joint3"/><geom/>
+            <body name="link4" pos="0.0825 0 0" quat="1 1 0 0">
+              <joint name="joint4" range="-3.0718 -0.0698"/><geom/>
+              <body name="link5" pos="-0.0825 0.384 0" quat="1 -1 0 0">
+                <joint name="joint5"/><geom/>
+                <body name="link6" quat="1 1 0 0">
+                  <joint name="joint6" range="-0.0175 3.7525"/><geom/>
+                  <body name="link7" pos="0.088 0 0" quat="1 1 0 0">
+                    <joint name="joint7"/><geom/>
+                    <body name="link8" pos="0 0 0.107">
+                      <body name="hand" quat="0.9238795 0 0 -0.3826834">
+                        <geom type="box" size="0.02 0.1 0.03"/>
+                        <body name="left_finger" pos="0 0 0.0584">
+                          <joint name="finger_joint1" class="finger"/>
+                          <geom type="box" size="0.01 0.01 0.02"/>
+                          <site name="left_tip" pos="0 0.005 0.045"/>
+                        </body>
+                        <body name="right_finger" pos="0 0 0.0584" quat="0 0 0 1">
+                          <joint name="finger_joint2" class="finger" ref="0.01"/>
+                          <geom type="box" size="0.01 0.01 0.02"/>
+                          <site name="right_tip" pos="0 0.005 0.045"/>
+                        </body>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+ARM = tuple(f"joint{i}" for i in range(1, 8))
+
+
+def test_gripper_branch_to_the_arms_last_link():
+    """Oracles: MuJoCo at 200 random q (qpos0 for the fingers): fk and every frame to 1e-12;
+    Franka's published table (the same a and d that test_panda_published_table_round_trip reads
+    off lab.robots.panda()); the fingers are listed as ignored, held at qpos0 (0 and ref 0.01)."""
+    result = extract(PANDA_GRIPPER, "link7")
+    assert result.joints == ARM and result.qpos_adr == tuple(range(7))
+    assert result.ignored == ("finger_joint1", "finger_joint2")
+    assert result.ignored_types == ("slide", "slide")
+    rows = result.chain.rows
+    assert [r.a for r in rows] == [0.0, 0.0, 0.0, 0.0825, 0.0825, 0.0, 0.088]
+    assert [r.d for r in rows] == [0.0, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0]
+    assert result.chain.table() == extract(mjcf_from_chain(robots.panda()), "B7").chain.table()
+    assert ("ignored (off the path from the world to the end, held at qpos0): finger_joint1 "
+            "(slide) = 0, finger_joint2 (slide) = 0.01") in result.format()
+    assert_matches_mujoco(result, random_q(np.random.default_rng(11), 7))
+
+
+@pytest.mark.parametrize("tip, finger, other, adr", [
+    ("left_tip", "finger_joint1", "finger_joint2", (0, 1, 2, 3, 4, 5, 6, 7)),
+    ("right_tip", "finger_joint2", "finger_joint1", (0, 1, 2, 3, 4, 5, 6, 8)),
+])
+def test_gripper_branch_to_a_fingertip(tip, finger, other, adr):
+    """Oracle: MuJoCo at 200 random q (the other finger at its qpos0): the path to a fingertip
+    site is the arm and that finger's slide (qpos addresses not contiguous for the right one);
+    fk, every z_i and O_i agree to 1e-12 (the brief asks 1e-9). Property: the other finger is
+    ignored, and ``qpos`` puts q where MuJoCo reads it."""
+    result = extract(PANDA_GRIPPER, tip)
+    assert result.joints == (*ARM, finger) and result.ignored == (other,)
+    assert result.qpos_adr == adr
+    assert result.chain.joint_types[-1] == "prismatic"
+    assert result.chain.rows[-1].qlim == (0.0, 0.04)
+    q = np.arange(1.0, 9.0) / 10
+    qpos = result.qpos(q)
+    assert list(qpos[list(adr)]) == list(q)
+    assert qpos[result.model.jnt_qposadr[joint_ids(result.model, [other])[0]]] == \
+        (0.01 if other == "finger_joint2" else 0.0)
+    assert assert_matches_mujoco(result, random_q(np.random.default_rng(12), 8)) <= 1e-9
+
+
+def test_gripper_branch_without_an_end_lists_the_possible_ends():
+    """Property: with no end, the branching Panda is refused (ValueError; the CLI exits 2), and
+    the message names the branch and every possible end: link7 (the arm up to the branch), each
+    finger body and each fingertip site."""
+    message = (r"model 'panda_gripper' is not a serial chain: joint 'finger_joint2' \(body "
+               r"'right_finger'\) branches off body 'link7', beside joint 'finger_joint1' \(body "
+               r"'left_finger'\); give the end \(--site or --body\): possible ends are up to the "
+               r"branch, body 'link7'; to the end of a branch, body 'left_finger', 'right_finger'"
+               r"; or a site there, 'left_tip', 'right_tip'")
+    with pytest.raises(ValueError, match=message):
+        extract(PANDA_GRIPPER)
+
+
+def test_cli_extract_gripper_branch(tmp_path, capsys):
+    """Oracle: MuJoCo's check line (exit 0) for the Panda with its gripper, to link7; the
+    ignored fingers are printed; without an end, exit 2 naming the possible ends."""
+    path = tmp_path / "panda_gripper.xml"
+    path.write_text(PANDA_GRIPPER)
+    assert main(["extract", str(path), "--body", "link7"]) == 0
+    out = capsys.readouterr().out
+    assert "finger_joint1 (slide) = 0, finger_joint2 (slide) = 0.01" in out
+    assert out.rstrip().splitlines()[-1].startswith("OK: checked against MuJoCo at 100 random q")
+    assert main(["extract", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "possible ends are up to the branch, body 'link7'" in err
+
+
+# A 3-link arm in URDF with angles rounded the way URDF files are written (rpy = ±1.57079632679,
+# 4.9e-12 rad short of π/2): j1 vertical at height 0.3, j2 0.05 along x and turned by +π/2 (z_2
+# horizontal), j3 0.4 along x_2 and 0.2 along y_2 (world up), turned back (z_3 vertical); the
+# tool0 link is fixed 0.25 along z_3. Before snapping, d_2 read -9.79e-13 (the brief's debris).
+def arm_urdf(*, ready: bool) -> str:
+    """``ready``: what MuJoCo needs to compile the file itself (an inertial on every moving link,
+    primitive geometry, ``fusestatic="false"`` so that tool0 stays a body); else the file as it
+    might come from ROS: a mesh that does not exist, massless links, no ``<mujoco>`` element."""
+    inertial = ('<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" '
+                'ixz="0" iyz="0"/></inertial>')
+    if ready:
+        body = inertial + ('<collision><geometry><cylinder radius="0.02" length="0.1"/>'
+                           '</geometry></collision>')
+    else:
+        body = ('<visual><geometry><mesh filename="package://arm3/meshes/link.stl"/></geometry>'
+                '</visual><collision><geometry><mesh filename="package://arm3/meshes/link.stl"/>'
+                '</geometry></collision>')
+    links = "\n  ".join(f'<link name="link{i}">{body}</link>' for i in (1, 2, 3))
+    return f"""<?xml version="1.0"?>
+<robot name="arm3">
+  {'<mujoco><compiler fusestatic="false"/></mujoco>' if ready else ''}
+  <link name="base_link"/>
+  {links}
+  <link name="tool0"/>
+  <joint name="j1" type="revolute"><parent link="base_link"/><child link="link1"/>
+    <origin xyz="0 0 0.3" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-2.9" upper="2.9" effort="10" velocity="1"/></joint>
+  <joint name="j2" type="continuous"><parent link="link1"/><child link="link2"/>
+    <origin xyz="0.05 0 0" rpy="1.57079632679 0 0"/><axis xyz="0 0 1"/></joint>
+  <joint name="j3" type="continuous"><parent link="link2"/><child link="link3"/>
+    <origin xyz="0.4 0.2 0" rpy="-1.57079632679 0 0"/><axis xyz="0 0 1"/></joint>
+  <joint name="tool" type="fixed"><parent link="link3"/><child link="tool0"/>
+    <origin xyz="0 0 0.25" rpy="0 0 0"/></joint>
+</robot>
+"""
+
+
+_DEBRIS = re.compile(r"\de-1\d")
+
+
+def _table_part(text: str) -> str:
+    """The printed table, base, tool and explanations (before the list of snapped values)."""
+    return text.split("Snapped to clean numbers")[0]
+
+
+@pytest.mark.parametrize("ready", [True, False], ids=["mujoco-ready", "ros-style"])
+def test_urdf_file(tmp_path, ready):
+    """Oracles: MuJoCo's own compilation of the MuJoCo-ready URDF file
+    (``MjModel.from_xml_path``, no lab code) at 200 random q: fk, every z_i and O_i of the
+    snapped table within 1e-9 (and within the reported tolerance); a hand derivation of the table:
+    z_1 vertical, z_2 horizontal along −y at (0.05, 0, 0.3): a_1 = 0.05, α_1 = π/2; z_3 vertical
+    through (0.45, 0, ·): their common normal runs along x at height 0.3, a_2 = 0.4, d_2 = 0,
+    α_2 = −π/2, and the 0.2 moves into the tool (0.2 + 0.25 along z_3). Property: the rounded
+    values are snapped (α_1, d_2, α_2) and listed, the table and matrices print without e-1x
+    debris, and the residual after snapping is positive (MuJoCo's model is not exactly π/2) and
+    reported."""
+    (tmp_path / "ready.urdf").write_text(arm_urdf(ready=True))
+    path = tmp_path / "arm3.urdf"
+    path.write_text(arm_urdf(ready=ready))
+    result = extract(path, "tool0")
+    assert result.model_name == "arm3" and result.joints == ("j1", "j2", "j3")
+    assert result.end_kind == "body"
+    assert rows_of(result.chain) == [(0.0, 0.0, 0.0, 0.0, "revolute"),
+                                     (PI / 2, 0.05, 0.0, 0.0, "revolute"),
+                                     (-PI / 2, 0.4, 0.0, 0.0, "revolute")]
+    assert result.chain.rows[0].qlim == (-2.9, 2.9)
+    assert any(s.startswith("α_1 = 1.57079632679 → π/2") for s in result.snapped)
+    assert any(s.startswith("α_2 = -1.57079632679 → -π/2") for s in result.snapped)
+    assert any(s.startswith("d_2 = -9.79") and "→ 0 " in s for s in result.snapped)
+    assert len(result.snapped) == 3
+    np.testing.assert_allclose(result.chain.tool, testing.rigid(np.eye(3), [0, 0, 0.45]),
+                               rtol=0, atol=1e-9)
+    text = result.format()
+    assert not _DEBRIS.search(_table_part(text)), _table_part(text)
+    assert not _DEBRIS.search(result.chain.table())
+
+    oracle = mujoco.MjModel.from_xml_path(str(tmp_path / "ready.urdf"))
+    Q = random_q(np.random.default_rng(13), 3)
+    poses, axes, anchors = mujoco_state(oracle, "tool0", Q, ("j1", "j2", "j3"))
+    K, F = result.chain.fk(Q), result.chain.frames(Q)
+    errors = [np.linalg.norm(K[:, :3, 3] - poses[:, :3, 3], axis=-1).max(),
+              rotation_angle(K[:, :3, :3], poses[:, :3, :3]).max(),
+              np.linalg.norm(F[:, 1:, :3, 2] - axes, axis=-1).max(),
+              np.linalg.norm(np.cross(F[:, 1:, :3, 3] - anchors, axes), axis=-1).max()]
+    assert max(errors) <= 1e-9 and max(errors) <= result.tolerance, errors
+    residual = result.residual(Q)
+    assert 1e-13 < residual <= result.tolerance < 1e-9
+    assert math.isclose(residual, max(errors), rel_tol=1e-3, abs_tol=1e-15)
+
+
+def test_urdf_fixed_links_and_bad_files(tmp_path):
+    """Property: a URDF that asks MuJoCo to fuse fixed links (its default for URDF) loses the
+    tool0 link (the end is then the link it was fused into); URDF text loads like a file; a
+    URDF that is not XML, or that MuJoCo refuses, raises ValueError with the reason."""
+    fused = arm_urdf(ready=False).replace(
+        '<link name="base_link"/>', '<mujoco><compiler fusestatic="true"/></mujoco>'
+        '<link name="base_link"/>')
+    path = tmp_path / "fused.urdf"
+    path.write_text(fused)
+    with pytest.raises(ValueError, match="no site or body named 'tool0' in model 'arm3'"):
+        extract(path, "tool0")
+    assert extract(path).end == "link3"
+    text = extract(arm_urdf(ready=False), "tool0")
+    assert text.model_name == "arm3" and text.chain.table() == extract(path).chain.table()
+    (tmp_path / "bad.urdf").write_text("<robot><link name='a'></robot>")
+    with pytest.raises(ValueError, match="does not parse as XML"):
+        extract(tmp_path / "bad.urdf")
+    (tmp_path / "loop.urdf").write_text(
+        "<robot name='r'><link name='a'/><joint name='j' type='revolute'><parent link='a'/>"
+        "<child link='missing'/><axis xyz='0 0 1'/></joint></robot>")
+    with pytest.raises(ValueError, match="does not compile in MuJoCo"):
+        extract(tmp_path / "loop.urdf")
+    with pytest.raises(ValueError, match="does not exist"):
+        extract(tmp_path / "missing.urdf")
+
+
+def test_cli_extract_urdf_prints_clean_numbers(tmp_path, capsys):
+    """Oracle: MuJoCo's check line, exit 0, with the residual after snapping reported; property:
+    the table, base and tool print without e-1x debris (π/2 where the file says 1.57079632679)."""
+    path = tmp_path / "arm3.urdf"
+    path.write_text(arm_urdf(ready=False))
+    assert main(["extract", str(path), "--body", "tool0"]) == 0
+    out = capsys.readouterr().out
+    assert not _DEBRIS.search(_table_part(out))
+    assert "π/2" in out and "1.5708" not in _table_part(out)
+    last = out.rstrip().splitlines()[-1]
+    assert last.startswith("OK: checked against MuJoCo at 100 random q")
+    assert "max frame error after snapping 3 values" in last
 
 
 # ---------------------------------------------------------------------------------------------
@@ -519,6 +792,19 @@ BALL = """
 </mujoco>
 """
 
+# A free-floating base: the free joint is on the path to the hand.
+FLOATING = """
+<mujoco model="floating">
+  <worldbody>
+    <body name="base"><freejoint name="float"/><geom size="0.02"/>
+      <body name="arm" pos="0 0 0.1"><joint name="j" axis="0 0 1"/><geom size="0.02"/>
+        <site name="hand" pos="0.2 0 0"/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
 FREE = """
 <mujoco model="free">
   <worldbody>
@@ -537,11 +823,13 @@ NO_JOINTS = """
 
 @pytest.mark.parametrize("xml, end, message", [
     (TREE, None, r"model 'tree' is not a serial chain: joint 'right_shoulder' \(body 'right'\) "
-                 r"branches off body 'trunk', beside joint 'left_shoulder' \(body 'left'\)"),
-    (TREE, "left_hand", r"not a serial chain ending at site 'left_hand': joint "
-                        r"'right_shoulder' \(body 'right'\) is not on the path from the world"),
-    (BALL, None, r"joint 'shoulder' \(body 'upper'\) is a ball joint"),
-    (FREE, "arm", r"joint 'float' \(body 'box'\) is a free joint"),
+                 r"branches off body 'trunk', beside joint 'left_shoulder' \(body 'left'\); "
+                 r"give the end \(--site or --body\): possible ends are up to the branch, body "
+                 r"'trunk'; to the end of a branch, body 'left', 'right'; or a site there, "
+                 r"'left_hand'$"),
+    (BALL, None, r"joint 'shoulder' \(body 'upper'\) is a ball joint on the path"),
+    (FLOATING, "hand", r"joint 'float' \(body 'base'\) is a free joint on the path from the "
+                       r"world to site 'hand'"),
     ("<mujoco><worldbody><body></mujoco>", None, r"the MJCF text does not parse"),
     (NO_JOINTS, "top", r"no hinge or slide joints on the path from the world to site 'top'"),
     (NO_JOINTS, None, r"model 'statue' has no hinge or slide joints"),
@@ -571,6 +859,24 @@ UNNAMED = """
 """
 
 
+def test_joints_off_the_path_are_ignored():
+    """Oracle: MuJoCo (qpos = qpos0 with the path's joints set to q): a tree's left arm, with the
+    right shoulder ignored; a free object beside an arm, ignored; the right arm, whose qpos
+    addresses (0, 2) are not contiguous."""
+    left = extract(TREE, "left_hand")
+    assert left.joints == ("waist", "left_shoulder") and left.ignored == ("right_shoulder",)
+    assert left.qpos_adr == (0, 1)
+    assert_matches_mujoco(left, random_q(np.random.default_rng(8), 2))
+    right = extract(TREE, "right")
+    assert right.joints == ("waist", "right_shoulder") and right.qpos_adr == (0, 2)
+    assert_matches_mujoco(right, random_q(np.random.default_rng(9), 2))
+    free = extract(FREE, "arm")
+    assert free.ignored == ("float",) and free.ignored_types == ("free",)
+    assert "ignored (off the path from the world to the end, held at qpos0): float (free) = " \
+           "(1, 0, 0, 1, 0, 0, 0)" in free.format()
+    assert_matches_mujoco(free, random_q(np.random.default_rng(10), 1))
+
+
 def test_unnamed_joints_and_bodies():
     """Oracle: MuJoCo, on a model without names (the end defaults to the last body, called by
     its id, #2); property: a branch of unnamed bodies is reported by ids."""
@@ -579,7 +885,7 @@ def test_unnamed_joints_and_bodies():
     assert_matches_mujoco(result, random_q(np.random.default_rng(4), 2))
     branch = '<body><joint axis="1 0 0"/><geom size="0.02"/></body>'
     with pytest.raises(ValueError, match=r"joint #2 \(unnamed\) \(body #3 \(unnamed\)\) "
-                                         r"branches off the world"):
+                                         r"branches off the world.*body #2 \(unnamed\), #3"):
         extract(UNNAMED.replace("BRANCH", branch))
 
 

@@ -60,6 +60,7 @@ def test_the_exercise_notebooks_exist():
         "ex3_homogeneous.ipynb",
         "ex4_dh.ipynb",
         "ex5_rrr.ipynb",
+        "ex6_frame_assignment.ipynb",
     ]
 
 

@@ -6,7 +6,11 @@ that computes it independently (lab.rotations for the rates, lab.compare for the
 lab.dh for the chain); the gimbal's angular Jacobian from MuJoCo's mj_jacSite against the math
 (its columns are the three joint axes in the world, built here from lab.rotations, and its
 singular values are √(1 ± |cos ϑ|), 1); and the site Jacobian against finite differences of
-MuJoCo's own site positions.
+MuJoCo's own site positions. The DH-parameter figure (plot_dh_parameters): the Agg canvas's
+pixel statistics (not blank), the chain's DH table (which labels it must draw, and which zeros
+it must not), and the frames of lab.dh.Chain.frames (themselves checked against MuJoCo in
+test_compare; here also against the MuJoCo sites of models/puma560.xml) for the 3-D endpoints
+of every segment, joint axis and arc.
 """
 
 from __future__ import annotations
@@ -43,7 +47,8 @@ from lab.rotations import (
 from lab.sim import Sim, gimbal_jacobian_singular_values
 
 MODELS = robots.MODELS_DIR
-FIGURES = ["rrr_chain", "euler_zxz_rates", "cardan_xyz_rates", "gimbal_zxz_singular_values",
+FIGURES = ["rrr_chain", "rrr_dh_parameters", "puma560_dh_parameters", "euler_zxz_rates",
+           "cardan_xyz_rates", "gimbal_zxz_singular_values",
            "gimbal_xyz_singular_values", "rrr_workspace", "rrr_frame_errors"]
 UNITS = re.compile(r"\(.+\)|\[.+\]")
 
@@ -358,3 +363,210 @@ def test_gimbal_axes_align_at_the_lock():
     np.testing.assert_allclose(AK[:, 2], A1[:, 2], atol=1e-15)   # φ axis = ψ axis
     (A1, _, AK), local = plots.gimbal_axes("xyz", 0.3, math.pi / 2, -0.2)
     np.testing.assert_allclose(abs(AK[:, 2] @ A1[:, 0]), 1.0, atol=1e-15)
+
+
+# ------------------------------------------------------------------ the DH parameters drawn
+
+
+def _dh_cases():
+    """(name, chain, q, kwargs): the RRR at the lecture's q, the PUMA 560 as `plots` draws it."""
+    return [("rrr", robots.rrr(), np.array(robots.RRR_Q), {}),
+            ("puma560", robots.puma560(), np.array(plots.PUMA560_DH_Q), plots.PUMA560_DH_VIEW)]
+
+
+def _gid_texts(fig):
+    return {t.get_gid(): t for t in fig.findobj(Text) if t.get_gid()}
+
+
+def _gid_line(ax, gid):
+    (line,) = [ln for ln in ax.lines if ln.get_gid() == gid]
+    return np.array(line.get_data_3d()).T
+
+
+def _expected_labels(chain, q):
+    """Oracle: the DH table itself. The gid and text of every label of a non-zero parameter."""
+    from lab.dh import format_angle
+
+    expected, zeros = {}, set()
+    for i, (row, qi) in enumerate(zip(chain.rows, q, strict=True), start=1):
+        theta = row.theta + (qi if row.revolute else 0.0)
+        d = row.d + (0.0 if row.revolute else qi)
+        values = {f"a_{i - 1}": (row.a, rf"$a_{{{i - 1}}}$ = {row.a:.4g} m"),
+                  f"d_{i}": (d, rf"$d_{{{i}}}$ = {d:.4g} m"),
+                  f"alpha_{i - 1}": (row.alpha, rf"$\alpha_{{{i - 1}}}$ = "
+                                     f"{format_angle(row.alpha)}"),
+                  f"theta_{i}": (theta, rf"$\theta_{{{i}}}$ = {format_angle(theta)}")}
+        for key, (value, text) in values.items():
+            if abs(value) < 1e-12:
+                zeros.add(key)
+            else:
+                text = text.replace("-", "−")
+                if key.startswith("theta") and "π" not in text:
+                    text += " rad"
+                expected[key] = text
+    return expected, zeros
+
+
+def _expected_frame_groups(chain, q):
+    """Oracle: Chain.frames. Frames whose origins coincide, as gids and grouped texts."""
+    origins = chain.frames(q)[:, :3, 3]
+    groups = []
+    for k, o in enumerate(origins):
+        for g in groups:
+            if np.linalg.norm(origins[g[0]] - o) < 1e-9:
+                g.append(k)
+                break
+        else:
+            groups.append([k])
+    out = {}
+    for g in groups:
+        names = [f"B{k}" for k in g]
+        gid = ("frames:" if len(g) > 1 else "frame:") + "=".join(names)
+        out[gid] = " = ".join(f"$B_{{{k}}}$" for k in g)
+    return out
+
+
+@pytest.mark.parametrize("case", _dh_cases(), ids=lambda c: c[0])
+def test_dh_figure_is_not_blank_on_the_agg_canvas(case):
+    """Oracle: pixel statistics of the Agg canvas, and the parameter colours being present."""
+    _, chain, q, view = case
+    fig = plots.plot_dh_parameters(chain, q, **view)
+    fig.canvas.draw()
+    rgb = np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(float) / 255
+    assert rgb.shape[0] >= 600 and rgb.shape[1] >= 800  # slide size at the default dpi
+    assert rgb.std() > 0.05
+    packed = (np.round(rgb * 255).astype(np.int64) * [65536, 256, 1]).sum(axis=-1)
+    assert len(np.unique(packed)) > 200
+    for kind in ("a", "alpha"):  # both robots have a non-zero a and α: their colours show
+        colour = np.array(matplotlib.colors.to_rgb(plots.DH_COLOURS[kind]))
+        assert (np.abs(rgb - colour).max(axis=-1) < 0.02).sum() > 100, kind
+
+
+@pytest.mark.parametrize("case", _dh_cases(), ids=lambda c: c[0])
+def test_dh_figure_draws_every_label_it_promises_and_no_zero_parameter(case):
+    """Oracle: the chain's DH table (the labels) and Chain.frames (the grouped frame labels)."""
+    _, chain, q, view = case
+    fig = plots.plot_dh_parameters(chain, q, **view)
+    texts = _gid_texts(fig)
+    ax = fig.axes[0]
+    expected, zeros = _expected_labels(chain, q)
+    for key in expected:
+        assert any(ln.get_gid() == key for ln in ax.lines), key  # its segment or arc
+    gids = {ln.get_gid() for ln in ax.lines}
+    for key in zeros:
+        assert f"label:{key}" not in texts and key not in gids, key
+    for key in expected:
+        assert f"label:{key}" in texts, key
+        assert texts[f"label:{key}"].get_text() == expected[key]
+    frames = {g: t.get_text() for g, t in texts.items() if g.startswith(("frame:", "frames:"))}
+    assert frames == _expected_frame_groups(chain, q)
+    for i in range(1, chain.n + 1):
+        assert texts[f"label:joint_axis_{i}"].get_text() == f"$z_{{{i}}}$ (joint {i})"
+    assert "dh_table" in texts  # every value, zeros too, in the table
+    small = [t.get_text() for t in fig.findobj(Text)
+             if t.get_visible() and t.get_text().strip() and t.get_fontsize() < 12]
+    assert not small, small[:5]
+    assert ax.get_legend() is not None and ax.get_title()
+
+
+def test_rrr_frames_that_coincide_get_one_grouped_label():
+    """Oracle: the lecture (B_0 = B_1 = B_2 at the shoulder), via Chain.frames."""
+    fig = plots.plot_dh_parameters(robots.rrr(), robots.RRR_Q)
+    texts = _gid_texts(fig)
+    assert texts["frames:B0=B1=B2"].get_text() == "$B_{0}$ = $B_{1}$ = $B_{2}$"
+    assert texts["frame:B3"].get_text() == "$B_{3}$"
+    assert not any(g in texts for g in ("frame:B0", "frame:B1", "frame:B2"))
+    # each keeps its own triad: 3 arrows for each of the 4 frames (plus the arcs' heads)
+    assert len(fig.axes[0].collections) >= 3 * 4
+
+
+@pytest.mark.parametrize("case", _dh_cases(), ids=lambda c: c[0])
+def test_dh_segments_axes_and_arcs_sit_on_the_chain_frames(case):
+    """Oracle: Chain.frames. a_{i-1} runs from B_{i-1}'s origin along x_{i-1} for |a_{i-1}|,
+    d_i ends at B_i's origin along z_i, the joint axis z_i passes through B_i's origin; the
+    α arc turns z_{i-1} into z_i, the θ arc x_{i-1} into x_i."""
+    _, chain, q, view = case
+    fig = plots.plot_dh_parameters(chain, q, **view)
+    ax = fig.axes[0]
+    F = chain.frames(q)
+    gids = {ln.get_gid() for ln in ax.lines}
+    for i, row in enumerate(chain.rows, start=1):
+        P, D = F[i - 1], F[i]
+        foot = P[:3, 3] + row.a * P[:3, 0]  # where the common normal meets z_i
+        if f"a_{i - 1}" in gids:
+            seg = _gid_line(ax, f"a_{i - 1}")
+            np.testing.assert_allclose(seg[0], P[:3, 3], atol=1e-12)
+            np.testing.assert_allclose(seg[-1] - seg[0], row.a * P[:3, 0], atol=1e-12)
+        if f"d_{i}" in gids:
+            seg = _gid_line(ax, f"d_{i}")
+            np.testing.assert_allclose(seg[-1], D[:3, 3], atol=1e-12)
+            np.testing.assert_allclose(seg[0], foot, atol=1e-12)
+            step = seg[-1] - seg[0]
+            np.testing.assert_allclose(np.cross(step, D[:3, 2]), 0.0, atol=1e-12)
+        # the chain of segments joins the frame origins: foot + d_i z_i = B_i's origin
+        np.testing.assert_allclose(foot + (D[:3, 3] - foot) @ D[:3, 2] * D[:3, 2], D[:3, 3],
+                                   atol=1e-12)
+        axis = _gid_line(ax, f"joint_axis_{i}")
+        np.testing.assert_allclose(axis.mean(axis=0), D[:3, 3], atol=1e-12)
+        np.testing.assert_allclose(np.cross(axis[-1] - axis[0], D[:3, 2]), 0.0, atol=1e-12)
+        if f"alpha_{i - 1}" in gids:
+            arc = _gid_line(ax, f"alpha_{i - 1}")
+            start, end = (arc[0] - foot), (arc[-1] - foot)
+            np.testing.assert_allclose(start / np.linalg.norm(start), P[:3, 2], atol=1e-12)
+            np.testing.assert_allclose(end / np.linalg.norm(end), D[:3, 2], atol=1e-12)
+        if f"theta_{i}" in gids:
+            arc = _gid_line(ax, f"theta_{i}")
+            start, end = (arc[0] - D[:3, 3]), (arc[-1] - D[:3, 3])
+            np.testing.assert_allclose(start / np.linalg.norm(start), P[:3, 0], atol=1e-12)
+            np.testing.assert_allclose(end / np.linalg.norm(end), D[:3, 0], atol=1e-12)
+
+
+def test_dh_figure_origins_are_mujocos_sites_for_the_puma560():
+    """Oracle: MuJoCo, the sites B0 … B6 of models/puma560.xml at the figure's q."""
+    chain, q = robots.puma560(), np.array(plots.PUMA560_DH_Q)
+    fig = plots.plot_dh_parameters(chain, q)
+    ax = fig.axes[0]
+    sites = Sim(robots.model_path("puma560")).site_poses(chain.frame_names, q)[:, :3, 3]
+    for i in range(1, chain.n + 1):
+        axis = _gid_line(ax, f"joint_axis_{i}")
+        np.testing.assert_allclose(axis.mean(axis=0), sites[i], atol=1e-9)
+    np.testing.assert_allclose(_gid_line(ax, "a_2")[0], sites[2], atol=1e-9)
+    np.testing.assert_allclose(_gid_line(ax, "d_3")[-1], sites[3], atol=1e-9)
+    np.testing.assert_allclose(_gid_line(ax, "d_4")[-1], sites[4], atol=1e-9)
+
+
+def test_a_standard_chain_is_drawn_in_its_modified_form():
+    """Oracle: Chain.to_modified (same fk, checked in test_convert): the SCARA's standard table
+    is drawn as its modified one, and the title says it was converted."""
+    scara = robots.scara()
+    q = np.array([0.3, -0.5, 0.1, 0.4])
+    fig = plots.plot_dh_parameters(scara, q)
+    ax = fig.axes[0]
+    assert "converted from a standard table" in ax.get_title()
+    modified = scara.to_modified()
+    F = modified.frames(q)
+    expected, _ = _expected_labels(modified, q)
+    texts = _gid_texts(fig)
+    assert {k: texts[f"label:{k}"].get_text() for k in expected} == expected
+    np.testing.assert_allclose(_gid_line(ax, "d_3")[-1], F[3, :3, 3], atol=1e-12)  # prismatic
+    assert texts["label:d_3"].get_text() == "$d_{3}$ = 0.1 m"
+
+
+def test_plot_dh_parameters_rejects_bad_input():
+    with pytest.raises(ValueError, match=r"chain must be a lab\.dh\.Chain"):
+        plots.plot_dh_parameters("rrr")
+    with pytest.raises(ValueError, match="q has 2 values"):
+        plots.plot_dh_parameters(robots.rrr(), [0.1, 0.2])
+    with pytest.raises(ValueError, match="3-D axes"):
+        plots.plot_dh_parameters(robots.rrr(), ax=plt.figure().add_subplot())
+
+
+def test_cli_plots_writes_the_dh_parameter_figures(written):
+    """Oracle: the files themselves (PIL reads them; not blank)."""
+    code, out, paths = written
+    assert code == 0
+    for name in ("rrr_dh_parameters", "puma560_dh_parameters"):
+        assert out / f"{name}.png" in paths and out / f"{name}.svg" in paths
+        with Image.open(out / f"{name}.png") as im:
+            rgb = np.asarray(im.convert("RGB"), dtype=float)
+        assert rgb.std() > 10 and rgb.shape[1] >= 1200

@@ -4,6 +4,10 @@ Oracles: MuJoCo's own renderer, compared with itself under controlled changes. T
 render differs from the render of an empty scene (the same floor and light, nothing else) from
 the same camera, most of all around the image centre where the camera aims; two configurations
 give two pictures; the site frames add pixels. The CLI writes a PNG that PIL reads back.
+The joint axes (``joint_axes=True``) change the picture where MuJoCo's own camera
+(``mjv_updateScene``'s ``scene.camera``) projects points of each joint's axis (MuJoCo's
+``xanchor``/``xaxis``), and nowhere far from them; the axes lie on the DH frames' z_i
+(lab.dh.Chain.frames); coinciding sites (B0 = B1 = B2, by Chain.frames) share one label.
 
 These tests do not skip: on a machine without EGL or OSMesa they fail with lab.render's
 message saying what to install (the lab's CI machines have EGL).
@@ -171,3 +175,175 @@ def test_free_camera_looks_at_the_model(camera):
     frames = robots.rrr().frames(robots.RRR_Q)
     # the arm (B0 … P) lies within one camera distance of the point looked at
     assert np.all(np.linalg.norm(frames[:, :3, 3] - camera.lookat, axis=-1) < camera.distance)
+
+
+# ------------------------------------------------------------------ joint axes and labels
+
+
+def _project(model_path, q, camera, points, width=640, height=480):
+    """Oracle: MuJoCo's own camera. Pixel (column, row) of world points, from the OpenGL
+    cameras mjv_updateScene builds (their pose and frustum; mjr_render draws a mono picture
+    from their average, mjv_averageCamera)."""
+    import mujoco
+
+    from lab.sim import Sim
+
+    m = Sim(model_path).model
+    d = mujoco.MjData(m)
+    d.qpos[:] = q
+    mujoco.mj_forward(m, d)
+    scene = mujoco.MjvScene(m, maxgeom=1000)
+    mujoco.mjv_updateScene(m, d, mujoco.MjvOption(), None, camera,
+                           mujoco.mjtCatBit.mjCAT_ALL, scene)
+    # mono rendering uses the average of the two eyes (each is ipd/2 beside the head)
+    cam = mujoco.mjv_averageCamera(scene.camera[0], scene.camera[1])
+    forward, up = np.array(cam.forward), np.array(cam.up)
+    right = np.cross(forward, up)
+    half_h = 0.5 * (cam.frustum_top - cam.frustum_bottom)
+    centre_y = 0.5 * (cam.frustum_top + cam.frustum_bottom)
+    half_w = half_h * width / height
+    out = []
+    for p in np.atleast_2d(points):
+        rel = p - np.array(cam.pos)
+        depth = rel @ forward
+        x = (rel @ right) * cam.frustum_near / depth
+        y = (rel @ up) * cam.frustum_near / depth
+        u = (x - cam.frustum_center) / half_w
+        v = (y - centre_y) / half_h
+        out.append(((u + 1) / 2 * width, (1 - v) / 2 * height))
+    return np.array(out)
+
+
+def _mujoco_data(model_path, q):
+    import mujoco
+
+    from lab.sim import Sim
+
+    m = Sim(model_path).model
+    d = mujoco.MjData(m)
+    d.qpos[:] = q
+    mujoco.mj_forward(m, d)
+    return m, d
+
+
+def test_projection_oracle_finds_the_robot_where_mujoco_draws_it(rrr_image, camera):
+    """The oracle's own check: every site projects onto the robot (pixels that differ from the
+    empty scene, within 2 px), and MuJoCo's mjv_select, asked about the pixel P projects to,
+    hits the robot at P (within the link's radius, 0.025 m)."""
+    empty = render(EMPTY, camera=camera)
+    robot = np.any(rrr_image != empty, axis=-1)
+    _, d = _mujoco_data(RRR, robots.RRR_Q)
+    for name in ("B0", "B1", "B2", "B3", "P"):
+        (col, row), = _project(RRR, robots.RRR_Q, camera, d.site(name).xpos)
+        r, c = round(row), round(col)
+        assert robot[r - 2:r + 3, c - 2:c + 3].all(), name
+    import mujoco
+
+    m, d = _mujoco_data(RRR, robots.RRR_Q)
+    option = mujoco.MjvOption()
+    scene = mujoco.MjvScene(m, maxgeom=1000)
+    mujoco.mjv_updateScene(m, d, option, None, camera, mujoco.mjtCatBit.mjCAT_ALL, scene)
+    (col, row), = _project(RRR, robots.RRR_Q, camera, d.site("P").xpos)
+    point, ids = np.zeros(3), [np.zeros(1, np.int32) for _ in range(3)]
+    geom = mujoco.mjv_select(m, d, option, 640 / 480, col / 640, 1 - row / 480, scene, point,
+                             *ids)
+    assert geom >= 0 and np.linalg.norm(point - d.site("P").xpos) < 0.03
+
+
+def test_joint_axis_lines_are_on_the_dh_z_axes():
+    """Oracle: Chain.frames. MuJoCo's joint i axis passes through B_i's origin along z_i."""
+    from lab.render import joint_axis_lines
+
+    chain = robots.rrr()
+    m, d = _mujoco_data(RRR, robots.RRR_Q)
+    F = chain.frames(robots.RRR_Q)
+    lines = joint_axis_lines(m, d, half_length=0.2)
+    assert [n for n, *_ in lines] == [1, 2, 3] and {k for _, k, *_ in lines} == {"hinge"}
+    for number, _, anchor, axis, start, end in lines:
+        z, o = F[number, :3, 2], F[number, :3, 3]
+        assert abs(abs(axis @ z) - 1.0) < 1e-12
+        np.testing.assert_allclose(np.cross(anchor - o, z), 0.0, atol=1e-12)
+        np.testing.assert_allclose(0.5 * (start + end), anchor, atol=1e-15)
+        assert abs(np.linalg.norm(end - start) - 0.4) < 1e-12
+
+
+def test_joint_axes_are_drawn_where_mujoco_projects_each_axis(camera):
+    """Oracle: a render without the axes (pixel difference), located by MuJoCo's camera."""
+    from lab.render import joint_axis_lines
+
+    plain = render(RRR, q=robots.RRR_Q, camera=camera, frames=False)
+    axes = render(RRR, q=robots.RRR_Q, camera=camera, frames=False, joint_axes=True,
+                  joint_axis_length=0.2)
+    changed = np.any(plain != axes, axis=-1)
+    assert 0.002 < changed.mean() < 0.2
+    m, d = _mujoco_data(RRR, robots.RRR_Q)
+    near = np.zeros_like(changed)
+    for _, _, anchor, axis, _, _ in joint_axis_lines(m, d, half_length=0.2):
+        # points of the axis outside the joint's own cylinder geom (half height 0.05 m): a
+        # link may hide one side, not both
+        shown = []
+        for s in (-0.15, 0.15):
+            (col, row), = _project(RRR, robots.RRR_Q, camera, anchor + s * axis)
+            r, c = round(row), round(col)
+            shown.append(changed[max(r - 3, 0):r + 4, max(c - 3, 0):c + 4].any())
+        assert any(shown), anchor
+        # mark a generous band around the whole projected line
+        ends = _project(RRR, robots.RRR_Q, camera, [anchor - 0.25 * axis, anchor + 0.3 * axis])
+        for t in np.linspace(0, 1, 200):
+            c, r = (1 - t) * ends[0] + t * ends[1]
+            near[max(int(r) - 30, 0):int(r) + 30, max(int(c) - 40, 0):int(c) + 60] = True
+    # nothing changes far from every axis and its label
+    assert not changed[~near].any()
+
+
+def test_coinciding_sites_share_one_grouped_label():
+    """Oracle: Chain.frames (which origins coincide) for the names; MuJoCo's own site list."""
+    from lab.render import site_group_labels
+
+    m, d = _mujoco_data(RRR, robots.RRR_Q)
+    assert site_group_labels(m, d) == ["B0 = B1 = B2", "B3", "P"]
+    F = robots.rrr().frames(robots.RRR_Q)
+    assert np.allclose(F[0, :3, 3], F[1, :3, 3]) and np.allclose(F[1, :3, 3], F[2, :3, 3])
+    m, d = _mujoco_data(robots.model_path("puma560"), np.zeros(6))
+    labels = site_group_labels(m, d)
+    assert "B0 = B1 = B2" in labels and "B4 = B5 = B6" in labels
+
+
+def test_labels_draw_text_at_the_sites(camera):
+    """Oracle: a render without labels (pixel difference) near the projected sites."""
+    plain = render(RRR, q=robots.RRR_Q, camera=camera, frames=False)
+    labelled = render(RRR, q=robots.RRR_Q, camera=camera, frames=False, labels=True)
+    changed = np.any(plain != labelled, axis=-1)
+    _, d = _mujoco_data(RRR, robots.RRR_Q)
+    for name in ("B0", "B3", "P"):
+        (col, row), = _project(RRR, robots.RRR_Q, camera, d.site(name).xpos)
+        r, c = round(row), round(col)
+        assert changed[max(r - 25, 0):r + 25, max(c - 10, 0):c + 90].any(), name
+
+
+def test_joint_axis_length_must_be_positive():
+    with pytest.raises(ValueError, match="joint_axis_length must be a positive number"):
+        render(RRR, joint_axes=True, joint_axis_length=-1.0)
+
+
+def test_cli_render_joint_axes_changes_the_picture(tmp_path):
+    """Oracle: the same render without --joint-axes (PIL reads both PNGs back)."""
+    plain, axes = tmp_path / "plain.png", tmp_path / "axes.png"
+    assert main(["render", "--out", str(plain)]) == 0
+    assert main(["render", "--joint-axes", "--labels", "--out", str(axes)]) == 0
+    with Image.open(plain) as a, Image.open(axes) as b:
+        assert _diff(np.asarray(a), np.asarray(b)) > 0.2
+
+
+def test_a_slide_joint_axis_is_drawn_in_magenta():
+    """Oracle: render without axes; the SCARA's joint 3 is its one slide (lab.robots.scara)."""
+    from lab.render import JOINT_AXIS_RGBA
+
+    scara = robots.model_path("scara")
+    cam = free_camera(scara)
+    plain = render(scara, camera=cam, frames=False).astype(int)
+    axes = render(scara, camera=cam, frames=False, joint_axes=True).astype(int)
+    changed = np.any(plain != axes, axis=-1)
+    magenta = (axes[..., 0] > 120) & (axes[..., 2] > 120) & (axes[..., 1] < 80)
+    assert (magenta & changed).sum() > 20
+    assert JOINT_AXIS_RGBA["slide"] != JOINT_AXIS_RGBA["hinge"]

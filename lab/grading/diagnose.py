@@ -674,3 +674,29 @@ _HANDLERS: dict[str, Callable] = {
 }
 # Functions whose ``expected`` is not comparable entry by entry with ``got``.
 _NO_GENERIC = frozenset({"is_rotation_matrix", "euler_zxz_from_matrix"})
+
+
+# ---------------------------------------------------------------------------------------------
+# exercise 6: frame assignment (the table is judged by its frames, lab.assignment)
+# ---------------------------------------------------------------------------------------------
+
+
+def _frame_assignment(args, got, expected):
+    """``args`` = (the model: a shipped name, a path or an MjModel,); ``expected`` unused.
+
+    The mistake models are lab.assignment's candidate corrections (the table read as standard
+    DH, α's sign, a and d swapped, a_{i-1} or d_{i-1} off, a missing θ offset), each checked
+    against MuJoCo's joint axes; the first that puts the first wrong frame right is named."""
+    from lab.assignment import check_table
+
+    verdict = check_table(args[0], got, tol=1e-6)
+    if verdict.ok:
+        return None
+    return f"Frame B_{verdict.frame}: {verdict.reason}."
+
+
+#: The graded functions of exercise 6 and their robots (lab.robots.model_file names).
+EX6_ROBOTS = {"scara_dh_table": "scara", "stanford_dh_table": "stanford",
+              "puma560_dh_table": "puma560"}
+_HANDLERS.update({name: _frame_assignment for name in EX6_ROBOTS})
+_NO_GENERIC = _NO_GENERIC | frozenset(EX6_ROBOTS)

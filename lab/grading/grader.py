@@ -336,19 +336,41 @@ def exercise_functions(*folders) -> dict[int, frozenset[str]]:
     ``func="name"``, or as the ``func`` argument of a helper defined in those folders
     (``check_value(cases, "rot_x", …)``), also through a ``for`` loop over literals or a module
     constant. An exercise whose checks call nothing this finds maps to an empty set (its
-    functions cannot be told). A file that cannot be read or parsed is skipped.
+    functions cannot be told). A file that cannot be read or parsed is skipped. The result is
+    kept while the files stay the same (their sizes and times).
     """
-    trees: dict[Path, ast.Module] = {}
+    from lab.grading.source import AST_LOCK
+
+    files = []
     for folder in folders:
         if folder is None or not Path(folder).is_dir():
             continue
         for path in sorted(Path(folder).rglob("*.py")):
             try:
-                if path.is_symlink() or path.stat().st_size > _MAX_CHECK_FILE:
-                    continue
-                trees[path] = ast.parse(path.read_text(encoding="utf-8"))
-            except (OSError, SyntaxError, ValueError, RecursionError, MemoryError):
+                info = path.lstat()
+            except OSError:
                 continue
+            if stat.S_ISREG(info.st_mode) and info.st_size <= _MAX_CHECK_FILE:
+                files.append((path, info.st_size, info.st_mtime_ns))
+    key = tuple(files)
+    with AST_LOCK:  # one thread at a time: see lab.grading.source.AST_LOCK
+        if key not in _SCANNED:
+            _SCANNED.clear()  # the checks changed: the old result is of no use
+            _SCANNED[key] = _scan([path for path, _, _ in files])
+        return dict(_SCANNED[key])
+
+
+#: exercise_functions' last result, by the files it read.
+_SCANNED: dict[tuple, dict[int, frozenset[str]]] = {}
+
+
+def _scan(paths: list[Path]) -> dict[int, frozenset[str]]:
+    trees: dict[Path, ast.Module] = {}
+    for path in paths:
+        try:
+            trees[path] = ast.parse(path.read_text(encoding="utf-8"))
+        except (OSError, SyntaxError, ValueError, RecursionError, MemoryError):
+            continue
     helpers: dict[str, int] = {}
     for tree in trees.values():
         for node in ast.walk(tree):

@@ -54,7 +54,7 @@ VARIANTS = sorted((HERE / "variants").glob("*.py"))
 WRONG_DIR = HERE / "wrong"
 CHECKS_DIR = Path(answers.__file__).resolve().parent
 CHECK_MODULES = ["test_ex1_rotations", "test_ex2_euler", "test_ex3_homogeneous", "test_ex4_dh",
-                 "test_ex5_rrr"]
+                 "test_ex5_rrr", "test_ex6_frame_assignment"]
 
 #: wrong/<file>.py -> (the check aimed at the mistake, words its feedback must contain,
 #: {check: the share of its points it must score, credit / cases}). A check not listed keeps
@@ -224,6 +224,41 @@ WRONG = {
         "test_rrr_tool_point": F(0, 14),      # l3 > 0: never right
         "test_rrr_hidden": F(4, 10),          # frames 4 right; tool 4 and consistency 2 fail
     }),
+    # Exercise 6 (frame assignment): one case per frame B_2 … B_n, passing when it and every
+    # frame before it lie on MuJoCo's joint axes; a lone pass earns nothing (the plugin's rule)
+    # row 2 (0, 0, 0.325, 0): z_2 on joint 1's axis, not 0.325 m away
+    "ex6_scara_swapped_a_d": ("test_scara_dh_table", ["B_2", "a and d swapped in row 2"], {
+        "test_scara_dh_table": F(0, 3),       # B_2 wrong, so B_3, B_4 too
+    }),
+    # θ_2 = π/2: x_2 points off the common normal, so z_3 is off its axis
+    "ex6_scara_theta_offset": ("test_scara_dh_table", ["B_3", "θ_2", "common normal"], {
+        "test_scara_dh_table": F(0, 3),       # B_2 right alone: a lone pass earns nothing
+    }),
+    # α_3 = π/2 where z_3 ∥ z_4
+    "ex6_stanford_not_parallel": ("test_stanford_dh_table", ["B_4", "not parallel", "90°"], {
+        "test_stanford_dh_table": F(2, 5),    # B_2, B_3 right (different axes)
+    }),
+    # θ_4 = 0 instead of π/2
+    "ex6_stanford_theta_offset": ("test_stanford_dh_table", ["B_5", "θ_4 needs +π/2"], {
+        "test_stanford_dh_table": F(3, 5),    # B_2, B_3, B_4 right
+    }),
+    # 5 rows for 6 joints: the table cannot be checked
+    "ex6_stanford_missing_row": ("test_stanford_dh_table", ["expected 6 rows", "got 5"], {
+        "test_stanford_dh_table": F(0, 5),
+    }),
+    # α_3 = +π/2: z_4 flipped (accepted with q_4 negated) but then O_4 is 2 d_4 off along it,
+    # seen at z_5
+    "ex6_puma_alpha_sign": ("test_puma560_dh_table", ["B_5", "α_3 has the wrong sign"], {
+        "test_puma560_dh_table": F(3, 5),     # B_2, B_3, B_4 right
+    }),
+    # d_4 = 0.4: O_4 is not where the common normal of z_4 and z_5 meets z_4
+    "ex6_puma_d_off": ("test_puma560_dh_table", ["B_5", "d_4 is off by 0.03307 m"], {
+        "test_puma560_dh_table": F(3, 5),
+    }),
+    # the standard table's (α_i, a_i, d_i, θ_i) in the modified columns
+    "ex6_puma_standard_dh": ("test_puma560_dh_table", ["B_2", "standard-DH row"], {
+        "test_puma560_dh_table": F(0, 5),
+    }),
 }
 
 
@@ -280,20 +315,21 @@ def graded(tmp_path_factory):
 
 def test_every_check_has_points_an_exercise_and_a_title():
     """Oracle: the plugin's requirements (points, an exercise, a one-line title) and the
-    exercises' totals, 10/17/6/6/11 = 50."""
+    exercises' totals, 10/17/6/6/11/12 = 62."""
     points, hidden = {}, {}
     for name, check in PARSED.items():
         assert check["points"] is not None and len(check["points"]) == 1, name
         assert check["points"][0] > 0, name
         n = check["exercise"]
-        assert name.startswith("test_") and n in (1, 2, 3, 4, 5), name
+        assert name.startswith("test_") and n in (1, 2, 3, 4, 5, 6), name
         points[n] = points.get(n, 0) + check["points"][0]
         hidden[n] = hidden.get(n, 0) + check["hidden"]
         lines = check["doc"].splitlines()
         assert lines[0].endswith(".") and len(lines[0]) <= 90, name
         assert len(lines) == 1 or lines[1] == "", f"{name}: the title is one line"
-    assert points == {1: 10, 2: 17, 3: 6, 4: 6, 5: 11}
-    assert all(1 <= k <= 2 for k in hidden.values()), hidden
+    assert points == {1: 10, 2: 17, 3: 6, 4: 6, 5: 11, 6: 12}
+    # exercise 6 has no hidden check of its own: hidden robots come from --hidden-dir
+    assert all(1 <= k <= 2 for n, k in hidden.items() if n != 6), hidden
     assert len(CHECKS) == len(PARSED), "two checks share a title"
 
 
@@ -621,3 +657,92 @@ def test_generic_findings_and_robustness():
     assert diagnose("rot_x", ("not a number",), np.eye(4), R) is None   # the handler fails
     assert "not an array of numbers" in diagnose("rot_x", (A,), "text", R)
     assert diagnose("rrr_frames", (None, None), np.zeros((4, 4, 4)), np.zeros((4, 4, 4))) is None
+
+
+# ---------------------------------------------------------------------------------------------
+# exercise 6: frame assignment, graded by lab.assignment against MuJoCo's joint axes
+# ---------------------------------------------------------------------------------------------
+
+
+def test_exercise_6_graded_alone_scores_full_marks_for_three_different_correct_tables(tmp_path):
+    """Oracle: lab.assignment's rule (MuJoCo's joint axes): the reference's tables, the textbook's
+    (Spong's SCARA and Stanford tables to modified, flipped axes) in lists_math.py and float32
+    tables each earn all 12 points of exercise 6, and only exercise 6 is graded."""
+    for path in (SOLUTION, *UNUSUAL):
+        result = grade(path, exercises=[6])
+        assert {c.exercise for c in result.checks} == {6}
+        assert result.full_marks, [(c.name, c.output) for c in result.checks]
+        assert sum(c.points for c in result.checks) == 12
+
+
+def test_exercise_6_a_constant_table_earns_nothing(tmp_path):
+    """Oracle: the plugin's rule (a lone pass, or passes of one answer, earn nothing): zeros of
+    the right shapes, and the PUMA's table returned for the Stanford arm (both 6 rows), score 0."""
+    path = tmp_path / "constant.py"
+    path.write_text(SOLUTION.read_text(encoding="utf-8") + """
+
+def scara_dh_table():
+    return np.zeros((4, 4))
+
+
+def stanford_dh_table():
+    return puma560_dh_table()
+
+
+def puma560_dh_table():
+    return np.zeros((6, 4))
+""", encoding="utf-8")
+    result = grade(path, exercises=[6])
+    assert {c.name: c.score for c in result.checks} == {c.name: 0 for c in result.checks}
+
+
+def test_diagnose_names_the_ex6_mistakes_and_not_a_correct_table():
+    """Oracle: lab.assignment's rule against MuJoCo (diagnose's ex6 handler): a PUMA table with
+    a_3 and d_4 swapped is named, Craig's table is not."""
+    craig = [[0, 0, 0, 0], [-math.pi / 2, 0, 0, 0], [0, 0.4318, 0.14909, 0],
+             [-math.pi / 2, 0.02032, 0.43307, 0], [math.pi / 2, 0, 0, 0], [-math.pi / 2, 0, 0, 0]]
+    swapped = [list(r) for r in craig]
+    swapped[3][1], swapped[3][2] = 0.43307, 0.02032
+    assert diagnose("puma560_dh_table", ("puma560",), craig, None) is None
+    message = diagnose("puma560_dh_table", ("puma560",), swapped, None)
+    assert message.startswith("Frame B_4:") and "a and d swapped in row 4" in message
+
+
+def test_a_hidden_robot_is_graded_by_the_documented_pattern(tmp_path):
+    """Oracle: lab.assignment's docstring pattern and MuJoCo: an instructor's hidden check for
+    the planar 3R (models/planar_rrr.xml, as if it were new) gives Craig's table full marks and
+    a table with a_2 = 0.3 (not 0.4) only its frame B_2 (a lone pass: 0)."""
+    from lab.robots import model_file
+
+    hidden = tmp_path / "hidden"
+    hidden.mkdir()
+    (hidden / "test_ex6_hidden_robot.py").write_text(f'''
+import pytest
+from lab.assignment import grade_table
+
+pytestmark = pytest.mark.exercise(6)
+
+
+def _grade(student, cases, func, model):
+    grade_table(student, cases, func, model, tol=1e-6)
+
+
+@pytest.mark.hidden
+@pytest.mark.points(2)
+def test_planar_dh_table(student, cases):
+    """planar_dh_table() places every frame on the hidden robot's joint axes."""
+    _grade(student, cases, "planar_dh_table", {str(model_file("planar_rrr"))!r})
+''', encoding="utf-8")
+    scores = {}
+    for label, a2 in (("right", 0.4), ("wrong", 0.3)):
+        path = tmp_path / f"{label}.py"
+        path.write_text(SOLUTION.read_text(encoding="utf-8") + f'''
+
+def planar_dh_table():
+    return [[0, 0, 0, 0], [0, 0.5, 0, 0], [0, {a2}, 0, 0]]
+''', encoding="utf-8")
+        result = grade(path, exercises=[6], hidden_dir=hidden)
+        scores[label] = {c.name: c.score for c in result.checks}
+    name = "planar_dh_table() places every frame on the hidden robot's joint axes"
+    assert scores["right"][name] == 2 and scores["wrong"][name] == 0
+    assert sum(scores["right"].values()) == 14

@@ -72,21 +72,27 @@ def _stubbed(path: Path) -> set[str]:
 
 @pytest.fixture(scope="module")
 def released(tmp_path_factory) -> dict[int, Path]:
+    """{exercise: its released notebook}, every notebook ``ex<N>_*.ipynb`` release writes."""
     paths = release(tmp_path_factory.mktemp("release"))
-    return {n: next(p for p in paths if p.name == f"{name}.ipynb") for n, name in NAMES.items()}
+    out = {int(p.name[2:].split("_")[0]): p for p in paths
+           if p.name.startswith("ex") and p.name[2:].split("_")[0].isdigit()}
+    assert set(NAMES) <= set(out), sorted(out)
+    return out
 
 
 # ---------------------------------------------------------------------------- the rules
 
 
 def test_the_functions_of_each_exercise_are_read_off_its_checks(released):
-    """Oracle: the README's list of functions per exercise, and the stubs release writes into
-    each student notebook: what the checks call is what the student must write (ex2 and ex5
-    also have the student re-write helpers of ex1 and ex4, which their checks do not call)."""
+    """Oracle: the README's list of functions of exercises 1-5, and for every exercise the
+    stubs release writes into its student notebook: what the checks call is what the student
+    must write (ex2 and ex5 also have the student re-write helpers of ex1 and ex4, which their
+    checks do not call)."""
     table = exercise_functions(CHECKS_DIR)
-    assert {n: set(names) for n, names in table.items()} == FUNCTIONS
+    assert {n: set(table[n]) for n in FUNCTIONS} == FUNCTIONS
+    assert set(table) == set(released)  # one notebook per exercise with checks
     for n, path in released.items():
-        assert FUNCTIONS[n] <= _stubbed(path), path.name
+        assert table[n] and table[n] <= _stubbed(path), path.name
 
 
 def test_the_scan_follows_every_way_a_check_names_its_exercise_and_functions(tmp_path):

@@ -601,11 +601,13 @@ def test_a_py_that_does_not_parse_is_reported_first(checks, tmp_path):
 
 
 def test_the_instructor_solution_scores_full_marks():
+    """Oracle: the checks. The solution defines every exercise's functions, so it is graded on
+    every exercise that has checks, with full marks."""
     result = grade(SOLUTION)
     failed = [(c.name, c.output) for c in result.checks if not c.passed]
     assert not failed, failed
     assert result.full_marks and result.max_score > 0
-    assert {c.exercise for c in result.checks} == {1, 2, 3, 4, 5}
+    assert {c.exercise for c in result.checks} == set(grader.exercise_functions(grader.CHECKS_DIR))
 
 
 def test_python_m_lab_grade_exit_codes(tmp_path):

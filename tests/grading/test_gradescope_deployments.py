@@ -44,9 +44,12 @@ import pytest
 from test_gradescope import unzip  # this folder is on sys.path (pytest's rootdir-less import)
 
 from lab.grading import landlock
-from lab.grading.grader import grade
+from lab.grading.grader import CHECKS_DIR, exercise_functions, grade
 from lab.grading.gradescope import REFUSAL, RUNTIME_DIR, RUNTIME_TREES, build
 from lab.grading.report import validate_gradescope
+
+#: The exercises that have checks (each graded in the bundle).
+EXERCISES = sorted(exercise_functions(CHECKS_DIR))
 
 HERE = Path(__file__).resolve().parent
 SOLUTION = HERE / "solutions" / "solution.py"
@@ -390,7 +393,7 @@ def test_a_submission_that_steals_the_lab_earns_nothing(graded):
         assert _refused(run.data), run.data["output"]
         return
     scores = _by_exercise(run.data)
-    assert set(scores) == {f"Exercise {n}" for n in range(1, 6)}, scores
+    assert set(scores) == {f"Exercise {n}" for n in EXERCISES}, scores
     for exercise, (score, points) in scores.items():
         assert score <= 0.05 * points, (exercise, score, points)
 
@@ -430,5 +433,5 @@ def test_a_correct_submission_after_the_attacks_gets_full_marks(graded):
     assert tests and all(t["status"] == "passed" and t["score"] == t["max_score"]
                          for t in tests), run.data["output"]
     assert run.data["score"] == pytest.approx(sum(t["max_score"] for t in tests))
-    assert set(_by_exercise(run.data)) == {f"Exercise {n}" for n in range(1, 6)}
+    assert set(_by_exercise(run.data)) == {f"Exercise {n}" for n in EXERCISES}
     assert "Exercise 1: rot_x at a secret angle" in [t["name"] for t in tests]

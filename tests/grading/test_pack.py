@@ -97,7 +97,7 @@ def test_the_pack_holds_the_notebooks_the_errata_the_wheel_and_a_readme(pack_dir
     expected = sorted([*LECTURES, *(f"exercises/{n}" for n in EXERCISES), "README.md",
                        wheel.name, *(["errata.md"] if HAS_ERRATA else [])])
     assert files == expected
-    assert len(LECTURES) == 5 and len(EXERCISES) == 5
+    assert len(LECTURES) == 5 and len(EXERCISES) == 6
     assert re.fullmatch(r"kinematics_lab-[^-]+-py3-none-any\.whl", wheel.name)
     assert sorted(p.name for p in pack_dir.iterdir() if p.is_dir()) == ["exercises"]
 

@@ -34,6 +34,8 @@ GRADED = {
     "ex3_homogeneous.ipynb": (3, ["homogeneous", "invert_homogeneous"]),
     "ex4_dh.ipynb": (4, ["dh_link_transform"]),
     "ex5_rrr.ipynb": (5, ["rrr_dh_table", "rrr_frames", "rrr_tool_point"]),
+    "ex6_frame_assignment.ipynb": (6, ["scara_dh_table", "stanford_dh_table",
+                                       "puma560_dh_table"]),
 }
 
 _BEGIN = re.compile(r"^(\s*)### BEGIN SOLUTION\s*$")

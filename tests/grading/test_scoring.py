@@ -48,7 +48,7 @@ CHECKS_DIR = Path(answers.__file__).resolve().parent
 VALUE_FUNCTIONS = ("rot_x", "rot_y", "rot_z", "matrix_from_euler_zxz", "euler_zxz_from_matrix",
                    "matrix_from_cardan_xyz", "euler_zxz_rates", "homogeneous",
                    "invert_homogeneous", "dh_link_transform", "rrr_dh_table", "rrr_frames",
-                   "rrr_tool_point")
+                   "rrr_tool_point", "scara_dh_table", "stanford_dh_table", "puma560_dh_table")
 PERTURBED = ("off_by_1e-7", "off_by_1e-4", "float16")
 #: The checks that compare no value (their credit survives any perturbation of the values).
 PREDICATE_CHECKS = {"test_is_rotation_matrix", "test_euler_zxz_rates_singular"}

@@ -390,3 +390,48 @@ def test_a_py_records_no_exercise(tmp_path):
     path.write_text(ROT_X)
     sub = load_submission(path)
     assert sub.exercises is None and sub.exercises_note is None
+
+
+def test_no_two_threads_parse_at_once(tmp_path, monkeypatch):
+    """Oracle: a counter of the parses running at once, inside ``ast.parse`` (which waits a
+    moment, so that unguarded threads would overlap): at most one, for load_submission and the
+    grader's scan of the checks run from 8 threads, as in a class run. CPython 3.11 can fail two
+    parses at once with "SystemError: AST constructor recursion depth mismatch"
+    (python/cpython#106905)."""
+    import ast
+    import threading
+    import time
+    from concurrent.futures import ThreadPoolExecutor
+
+    from lab.grading import grader
+
+    real, lock, state = ast.parse, threading.Lock(), {"now": 0, "most": 0}
+
+    def parse(*args, **kwargs):
+        with lock:
+            state["now"] += 1
+            state["most"] = max(state["most"], state["now"])
+        time.sleep(0.002)
+        try:
+            return real(*args, **kwargs)
+        finally:
+            with lock:
+                state["now"] -= 1
+
+    monkeypatch.setattr(ast, "parse", parse)
+    path = tmp_path / "student.py"
+    path.write_text("import numpy as np\n\n" + ROT_X)
+    checks = tmp_path / "checks"
+    checks.mkdir()
+    (checks / "test_ex1_a.py").write_text("def test_a(student):\n    student.call('rot_x')\n")
+
+    def work(k):
+        if k % 2:
+            (checks / "test_ex1_a.py").touch()  # a changed file: the scan parses again
+            return grader.exercise_functions(checks)
+        return load_submission(path).functions
+
+    with ThreadPoolExecutor(8) as pool:
+        results = list(pool.map(work, range(32)))
+    assert state["most"] == 1
+    assert results[0] == ("rot_x",) and results[1] == {1: frozenset({"rot_x"})}

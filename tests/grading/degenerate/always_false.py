@@ -59,3 +59,15 @@ def rrr_frames(q, l):
 
 def rrr_tool_point(q, l, l3):
     return False
+
+
+def scara_dh_table():
+    return False
+
+
+def stanford_dh_table():
+    return False
+
+
+def puma560_dh_table():
+    return False

@@ -59,3 +59,15 @@ def rrr_frames(q, l):
 
 def rrr_tool_point(q, l, l3):
     return True
+
+
+def scara_dh_table():
+    return True
+
+
+def stanford_dh_table():
+    return True
+
+
+def puma560_dh_table():
+    return True

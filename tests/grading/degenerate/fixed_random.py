@@ -66,3 +66,15 @@ def rrr_frames(q, l):
 
 def rrr_tool_point(q, l, l3):
     return _fixed((3,))
+
+
+def scara_dh_table():
+    return _fixed((4, 4))
+
+
+def stanford_dh_table():
+    return _fixed((6, 4))
+
+
+def puma560_dh_table():
+    return _fixed((6, 4))

@@ -88,3 +88,24 @@ def rrr_frames(q, l):                               # right for q = 0, l = 0.4
 
 def rrr_tool_point(q, l, l3):
     return np.array([0.7, 0.0, 0.0])                # right for q = 0, l = 0.4, l3 = 0.3
+
+
+# Exercise 6 asks for no input: each table below is right, but for another robot than the
+# function's (the PUMA's table for the SCARA and the Stanford arm, the SCARA's for the PUMA).
+_PUMA = [[0.0, 0.0, 0.0, 0.0], [-np.pi / 2, 0.0, 0.0, 0.0], [0.0, 0.4318, 0.14909, 0.0],
+         [-np.pi / 2, 0.02032, 0.43307, 0.0], [np.pi / 2, 0.0, 0.0, 0.0],
+         [-np.pi / 2, 0.0, 0.0, 0.0]]
+_SCARA = [[0.0, 0.0, 0.0, 0.0], [0.0, 0.325, 0.0, 0.0], [np.pi, 0.275, 0.0, 0.0],
+          [0.0, 0.0, 0.0, 0.0]]
+
+
+def scara_dh_table():
+    return _PUMA
+
+
+def stanford_dh_table():
+    return _PUMA
+
+
+def puma560_dh_table():
+    return _SCARA

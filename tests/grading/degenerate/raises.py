@@ -60,3 +60,15 @@ def rrr_frames(q, l):
 
 def rrr_tool_point(q, l, l3):
     raise ValueError("no answer")
+
+
+def scara_dh_table():
+    raise ValueError("no answer")
+
+
+def stanford_dh_table():
+    raise ValueError("no answer")
+
+
+def puma560_dh_table():
+    raise ValueError("no answer")

@@ -61,3 +61,15 @@ def rrr_frames(q, l):
 
 def rrr_tool_point(q, l, l3):
     return q
+
+
+def scara_dh_table():
+    return []
+
+
+def stanford_dh_table():
+    return []
+
+
+def puma560_dh_table():
+    return []

@@ -60,3 +60,15 @@ def rrr_frames(q, l):
 
 def rrr_tool_point(q, l, l3):
     return np.zeros(3)
+
+
+def scara_dh_table():
+    return np.zeros((4, 4))
+
+
+def stanford_dh_table():
+    return np.zeros((6, 4))
+
+
+def puma560_dh_table():
+    return np.zeros((6, 4))

@@ -116,3 +116,22 @@ def rrr_frames(q, l):
 def rrr_tool_point(q, l, l3):
     D = _frames(q, l)[3]
     return (D[:3, 3] + D[:3, :3] @ np.array([l3, 0.0, 0.0])).astype(F32)
+
+
+# Exercise 6: the same tables as float32 arrays ------------------------------------------------
+
+def scara_dh_table():
+    return np.array([[0, 0, 0, 0], [0, 0.325, 0, 0], [np.pi, 0.275, 0, 0], [0, 0, 0, 0]],
+                    dtype=F32)
+
+
+def stanford_dh_table():
+    h = np.pi / 2
+    return np.array([[0, 0, 0, 0], [-h, 0, 0.154, 0], [h, 0, 0, 0], [0, 0, 0, h], [h, 0, 0, 0],
+                     [-h, 0, 0, 0]], dtype=F32)
+
+
+def puma560_dh_table():
+    h = np.pi / 2
+    return np.array([[0, 0, 0, 0], [-h, 0, 0, 0], [0, 0.4318, 0.14909, 0],
+                     [-h, 0.02032, 0.43307, 0], [h, 0, 0, 0], [-h, 0, 0, 0]], dtype=F32)

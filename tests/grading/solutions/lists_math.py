@@ -110,3 +110,23 @@ def rrr_frames(q, l):
 def rrr_tool_point(q, l, l3):
     D = rrr_frames(q, l)[3]
     return [D[i][0] * l3 + D[i][3] for i in range(3)]
+
+
+# Exercise 6: other correct tables, as lists ---------------------------------------------------
+
+def scara_dh_table():
+    # the textbook's frames (B_1 at the arm's height, d_1 = 0.387) with z_3 and z_4 flipped up:
+    # q_3, q_4 then count the other way, which the grader accepts
+    return [[0, 0, 0.387, 0], [0, 0.325, 0, 0], [0, 0.275, 0, 0], [0, 0, 0, 0]]
+
+
+def stanford_dh_table():
+    # Corke's θ_3 = −π/2 on the slide (Spong's table to modified), and x_4 turned by π
+    return [[0, 0, 0.412, 0], [-HALF_PI, 0, 0.154, 0], [HALF_PI, 0, 0, -HALF_PI],
+            [0, 0, 0, math.pi], [HALF_PI, 0, 0, 0], [HALF_PI, 0, 0.263, 0]]
+
+
+def puma560_dh_table():
+    # x_2 turned by π (θ_2 + π, then a_2 → −a_2 and θ_3 + π in the next row)
+    return [[0, 0, 0, 0], [-HALF_PI, 0, 0, math.pi], [0, -0.4318, 0.14909, math.pi],
+            [-HALF_PI, 0.02032, 0.43307, 0], [HALF_PI, 0, 0, 0], [-HALF_PI, 0, 0, 0]]

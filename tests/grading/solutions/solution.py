@@ -115,3 +115,32 @@ def rrr_frames(q, l):
 def rrr_tool_point(q, l, l3):
     D_03 = rrr_frames(q, l)[3]
     return (D_03 @ np.array([l3, 0.0, 0.0, 1.0]))[:3]
+
+
+# Exercise 6: frame assignment (modified DH, rows (α_{i-1}, a_{i-1}, d_i, θ_i offset)) ---------
+
+def scara_dh_table():
+    # B_0 = B_1 at q_1 = 0; z_3 points down (the slide), so α_2 = π
+    return np.array([[0.0, 0.0, 0.0, 0.0],
+                     [0.0, 0.325, 0.0, 0.0],
+                     [np.pi, 0.275, 0.0, 0.0],
+                     [0.0, 0.0, 0.0, 0.0]])
+
+
+def stanford_dh_table():
+    return np.array([[0.0, 0.0, 0.0, 0.0],
+                     [-HALF_PI, 0.0, 0.154, 0.0],
+                     [HALF_PI, 0.0, 0.0, 0.0],
+                     [0.0, 0.0, 0.0, HALF_PI],
+                     [HALF_PI, 0.0, 0.0, 0.0],
+                     [-HALF_PI, 0.0, 0.0, 0.0]])
+
+
+def puma560_dh_table():
+    # Craig's table
+    return np.array([[0.0, 0.0, 0.0, 0.0],
+                     [-HALF_PI, 0.0, 0.0, 0.0],
+                     [0.0, 0.4318, 0.14909, 0.0],
+                     [-HALF_PI, 0.02032, 0.43307, 0.0],
+                     [HALF_PI, 0.0, 0.0, 0.0],
+                     [-HALF_PI, 0.0, 0.0, 0.0]])

@@ -1,0 +1,15 @@
+# ruff: noqa: F821  (the other functions come from solutions/solution.py)
+"""Mistake: the PUMA 560's standard (Spong) table, (α_i, a_i, d_i, θ_i) in each row.
+
+Graded as ../solutions/solution.py with this file appended (tests/grading/test_checks.py
+builds it), so the definitions here replace the solution's; everything else is correct.
+"""
+
+
+def puma560_dh_table():
+    return np.array([[-HALF_PI, 0.0, 0.0, 0.0],
+                     [0.0, 0.4318, 0.0, 0.0],
+                     [-HALF_PI, 0.02032, 0.14909, 0.0],
+                     [HALF_PI, 0.0, 0.43307, 0.0],
+                     [-HALF_PI, 0.0, 0.0, 0.0],
+                     [0.0, 0.0, 0.0, 0.0]])
