@@ -268,7 +268,8 @@ def test_joint_axis_lines_are_on_the_dh_z_axes():
 
 
 def test_joint_axes_are_drawn_where_mujoco_projects_each_axis(camera):
-    """Oracle: a render without the axes (pixel difference), located by MuJoCo's camera."""
+    """Oracle: a render without the axes (pixel difference), located by MuJoCo's camera; the
+    lines cast shadows, which only darken pixels."""
     from lab.render import joint_axis_lines
 
     plain = render(RRR, q=robots.RRR_Q, camera=camera, frames=False)
@@ -292,8 +293,10 @@ def test_joint_axes_are_drawn_where_mujoco_projects_each_axis(camera):
         for t in np.linspace(0, 1, 200):
             c, r = (1 - t) * ends[0] + t * ends[1]
             near[max(int(r) - 30, 0):int(r) + 30, max(int(c) - 40, 0):int(c) + 60] = True
-    # nothing changes far from every axis and its label
-    assert not changed[~near].any()
+    # far from every axis and its label nothing changes but the lines' shadows (on the floor,
+    # on the base): such pixels only get darker
+    far = changed & ~near
+    assert np.all(axes[far].astype(int) <= plain[far].astype(int)), "a change that is no shadow"
 
 
 def test_coinciding_sites_share_one_grouped_label():
