@@ -77,7 +77,9 @@ def main(argv=None) -> None:
     args = parser.parse_args(argv)
     isolation_overhead()
     print("one exercise, `python -m lab grade solution.py --exercise N`, best of 3:")
-    for n in range(1, 6):
+    from lab.grading.grader import CHECKS_DIR, exercise_functions
+
+    for n in sorted(exercise_functions(CHECKS_DIR)):
         best = min(run(["grade", str(SOLUTION), "--exercise", str(n)]) for _ in range(3))
         print(f"  exercise {n}: {best:5.2f} s   (target < 2 s)")
     with tempfile.TemporaryDirectory() as tmp:
