@@ -432,6 +432,11 @@ def main(argv=None) -> int:
         print("error: not enough memory for this request (ask for fewer configurations)",
               file=sys.stderr)
         return 2
+    except BrokenPipeError:  # `kinlab … | head`: the reader left; say nothing more
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no flush error at exit
+        return 1
 
 
 if __name__ == "__main__":

@@ -82,3 +82,17 @@ def test_bad_seeds_are_named(argv, message, capsys):
 def test_a_request_too_large_for_memory_exits_2(capsys):
     assert main(["compare", "--random", "100000000000000"]) == 2
     assert "not enough memory" in capsys.readouterr().err
+
+
+def test_a_reader_that_leaves_early_gets_no_traceback():
+    """Oracle: the shell's contract for `kinlab … | head`: when the reader closes the pipe,
+    the command ends quietly (Python's documented BrokenPipeError recipe: exit status 1)."""
+    import subprocess
+    import sys
+
+    proc = subprocess.Popen([sys.executable, "-m", "lab", "compare"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    proc.stdout.close()  # the reader leaves before the first line, like `head -c 0`
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=120) in (0, 1)
+    assert "Traceback" not in err and "BrokenPipeError" not in err, err
