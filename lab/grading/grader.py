@@ -192,21 +192,10 @@ def _limits_json(limits) -> str | None:
 
 def _check_submission_path(path) -> Path:
     """The submission's absolute path, its own (a symbolic link is refused, not followed)."""
+    from lab.grading.source import check_submission_file
+
     p = Path(path)
-    try:
-        info = os.lstat(p)
-    except FileNotFoundError:
-        raise ValueError(f"no such submission: {str(p)!r}") from None
-    except OSError as exc:
-        raise ValueError(f"cannot read the submission {str(p)!r}: {exc.strerror}") from None
-    if stat.S_ISLNK(info.st_mode):
-        raise ValueError(f"the submission {str(p)!r} is a symbolic link; the grader grades "
-                         f"only the file itself, not a link")
-    if not stat.S_ISREG(info.st_mode):
-        raise ValueError(f"the submission {str(p)!r} is not a file")
-    if p.suffix not in SUFFIXES:
-        raise ValueError(f"the submission {str(p)!r} must be a notebook (.ipynb) or a Python "
-                         f"file (.py)")
+    check_submission_file(p)
     return Path(os.path.realpath(p.parent)) / p.name
 
 

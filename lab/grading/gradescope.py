@@ -9,7 +9,7 @@ file's ``output`` fields reach the student, the script's stdout is for the instr
 
 - ``setup.sh``: makes sure a Python >= 3.11 with venv and pip is there (apt-get on Gradescope's
   Ubuntu image when it is not), creates ``/autograder/venv`` and installs the bundled lab into
-  it (editable, so that the lab finds its ``models/``), with pytest (skipped when that venv
+  it (editable; the models are package data either way), with pytest (skipped when that venv
   already imports this bundle's lab); then ``python -m lab.grading.gradescope prepare``
   (:func:`prepare`) builds the students' runtime, locks the rest away and runs the isolation
   probe, whose verdict is printed in the build log;

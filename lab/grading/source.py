@@ -60,7 +60,7 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 __all__ = ["AST_LOCK", "MAX_BYTES", "MAX_CODE_CHARS", "MAX_DEPTH", "METADATA_KEY",
-           "BrokenCell", "Submission", "load_submission"]
+           "BrokenCell", "Submission", "check_submission_file", "load_submission"]
 
 #: The largest submission file read (a notebook's outputs included).
 MAX_BYTES = 4 * 1024 * 1024
@@ -283,32 +283,43 @@ def _load(path: Path) -> Submission:
     )
 
 
-def _read(path: Path, suffix: str) -> str:
-    """The file's text: a regular file (a symbolic link is not followed), at most
-    :data:`MAX_BYTES`, UTF-8."""
+def _link_error(path: Path) -> ValueError:
+    return ValueError(f"the submission {path} is a symbolic link; the grader reads only the "
+                      f"file itself, not a link")
+
+
+def check_submission_file(path: Path) -> None:
+    """Raise ``ValueError`` unless ``path`` is a regular ``.ipynb`` or ``.py`` file of its own
+    (a symbolic link is refused, not followed); the one check the grader and the parser share.
+    """
+    path = Path(path)
     try:
         info = os.lstat(path)
     except FileNotFoundError:
         raise ValueError(f"no such submission: {path}") from None
     except OSError as exc:
         raise ValueError(f"cannot read the submission {path}: {exc.strerror}") from None
-    link = ValueError(f"the submission {path} is a symbolic link; the grader reads only the "
-                      f"file itself, not a link")
     if stat.S_ISLNK(info.st_mode):
-        raise link
+        raise _link_error(path)
     if not stat.S_ISREG(info.st_mode):
         raise ValueError(f"the submission is not a file: {path}")
-    if suffix not in (".ipynb", ".py"):
+    if path.suffix.lower() not in (".ipynb", ".py"):
         shown = repr(path.suffix) if path.suffix else "no suffix"
         raise ValueError(
             f"cannot grade {path.name}: a submission is a .ipynb notebook or a .py file, "
             f"not {shown}"
         )
+
+
+def _read(path: Path, suffix: str) -> str:
+    """The file's text: a regular file (a symbolic link is not followed), at most
+    :data:`MAX_BYTES`, UTF-8."""
+    check_submission_file(path)
     try:  # O_NOFOLLOW, O_NONBLOCK: a link or a FIFO swapped in after the lstat is not opened
         fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC)
     except OSError as exc:
         if exc.errno == errno.ELOOP:
-            raise link from None
+            raise _link_error(path) from None
         raise ValueError(f"cannot read the submission {path}: {exc.strerror}") from None
     with os.fdopen(fd, "rb") as f:
         info = os.fstat(f.fileno())
