@@ -1,0 +1,3 @@
+MESSAGES = {
+    "locale.example": "{name} is an example",
+}
