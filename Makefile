@@ -29,8 +29,12 @@ LINT_PATHS := lab tests benchmarks models notebooks pyproject.toml
 lint: $(STAMP)
 	$(BIN)/ruff check $(LINT_PATHS)
 
+# Two workers (the machines have 2 cores); each test file runs whole in one worker, and the
+# files that grade as `nobody` share one (tests/conftest.py: pytest_collection_modifyitems).
+TEST_JOBS ?= 2
+
 test: $(STAMP) lint
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadgroup
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_fk.py

@@ -105,7 +105,7 @@ def _cmd_render(args) -> int:
     from pathlib import Path
 
     from lab import robots
-    from lab.render import render, save_png
+    from lab.render import image_format, render, save_image
 
     model = Path(_model_arg(args.model)) if args.model else robots.model_path("rrr")
     q = args.q
@@ -113,13 +113,17 @@ def _cmd_render(args) -> int:
         q = robots.RRR_Q  # the lecture's (π/6, −π/4, π/3)
     out = Path(args.out) if args.out else Path(f"{model.stem}.png")
     try:
+        image_format(out)  # refuse a .gif or .svg before rendering
+    except ValueError as exc:
+        raise _BadInput(f"--out: {exc}") from None
+    try:
         image = render(str(model), q=q, width=args.width, height=args.height,
                        frames=not args.no_frames, labels=args.labels,
-                       joint_axes=args.joint_axes)
+                       joint_axes=args.joint_axes, background=args.background)
     except RuntimeError as exc:  # no offscreen OpenGL: the user must install one
         raise _BadInput(str(exc)) from None
     try:
-        print(save_png(image, out))
+        print(save_image(image, out))
     except OSError as exc:
         raise _BadInput(f"cannot write {str(out)!r}: {exc}") from None
     return 0
@@ -139,15 +143,39 @@ def _off_sys_path(folder: str) -> None:
         pass
 
 
+def _lang(text: str) -> str:
+    """``--lang``: one of lab.locale.LANGS (argparse exits 2 with this message otherwise)."""
+    from lab.locale import LANGS
+
+    if text not in LANGS:
+        raise argparse.ArgumentTypeError(
+            f"the feedback's language is ko (Korean, the default) or en (English); got {text!r}")
+    return text
+
+
+def _use_lang(lang: str | None) -> str:
+    """The language of this run: ``--lang``, else ``$LAB_LANG``, else Korean; put in
+    ``$LAB_LANG`` so that every process the grader starts speaks it."""
+    import os
+
+    from lab import locale
+
+    lang = lang or locale.current()  # a bad $LAB_LANG is a ValueError: exit 2
+    os.environ[locale.ENV] = lang
+    return lang
+
+
 def _cmd_grade(args) -> int:
     import os
 
+    lang = _use_lang(args.lang)
     if args.check_isolation:
         from lab.grading.grader import CHECKS_DIR
         from lab.grading.probe import run_probe
+        from lab.locale import say
 
         result = run_probe(CHECKS_DIR, args.hidden_dir)
-        print(f"Sandbox: {result.summary()}")
+        print(say("report.sandbox", summary=result.summary()))
         if not result.isolated:
             print(result.refusal())
         return 0 if result.isolated else 1
@@ -164,7 +192,7 @@ def _cmd_grade(args) -> int:
         text, ok = grader.grade_and_write(
             target, jobs=args.jobs, json_path=args.json, csv_path=args.csv,
             exercises=args.exercise, include_hidden=not args.no_hidden,
-            hidden_dir=args.hidden_dir)
+            hidden_dir=args.hidden_dir, lang=lang)
     except grader.IsolationError as exc:
         raise _BadInput(str(exc)) from None
     except (ValueError, grader.GraderError) as exc:  # messages may quote a student's file
@@ -191,7 +219,8 @@ def _cmd_gradescope(args) -> int:
     try:
         from lab.grading.gradescope import build
 
-        print(build(args.out, hidden_dir=args.hidden_dir, exercises=args.exercise))
+        print(build(args.out, hidden_dir=args.hidden_dir, exercises=args.exercise,
+                    lang=args.lang))
     except ModuleNotFoundError as exc:
         raise _missing_extra("gradescope", exc) from None
     except OSError as exc:
@@ -316,10 +345,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser(
         "render",
-        help="render a MuJoCo model offscreen, with its site frames, to a PNG",
+        help="render a MuJoCo model offscreen, with its site frames, to a PNG or JPEG",
         description="Render a MuJoCo model offscreen (EGL or OSMesa; MUJOCO_GL if set) at one "
-        "configuration, with every site drawn as an RGB triad, and write a PNG. Prints its "
-        "path. Exit 0 on success, 2 on bad input or when no offscreen OpenGL is available.",
+        "configuration, with every site drawn as an RGB triad, and write a PNG or a JPEG (by "
+        "the suffix of --out). Prints its path. Exit 0 on success, 2 on bad input (an --out "
+        "that is not .png, .jpg or .jpeg among them) or when no offscreen OpenGL is available.",
     )
     p.add_argument("--model", metavar="PATH",
                    help=f"{_MODEL_HELP} (default: the lab's models/rrr.xml)")
@@ -328,13 +358,18 @@ def build_parser() -> argparse.ArgumentParser:
                    "default without --model: the RRR at the lecture's π/6 −π/4 π/3; with "
                    "--model: the model's reference configuration")
     p.add_argument("--out", metavar="FILE",
-                   help="the PNG to write (default: rrr.png, or MODEL-NAME.png for --model)")
+                   help="the picture to write: FILE.png a PNG, FILE.jpg or FILE.jpeg a JPEG; "
+                   "other suffixes are refused (default: rrr.png, or MODEL-NAME.png for --model)")
     p.add_argument("--width", type=int, default=640, metavar="W", help="pixels (default 640)")
     p.add_argument("--height", type=int, default=480, metavar="H", help="pixels (default 480)")
+    p.add_argument("--background", choices=["dark", "light"], default="dark",
+                   help="dark: MuJoCo's black sky (default); light: white, for slides, with "
+                   "dark labels")
     p.add_argument("--labels", action="store_true", help="write each site's name beside it "
                    "(coinciding sites share one label: B0 = B1 = B2)")
     p.add_argument("--joint-axes", action="store_true",
-                   help="draw each joint's axis as a numbered line (joint 1, joint 2, …)")
+                   help="draw each joint's axis as a line labelled with its joint variable "
+                   "(q1, q2, …; axes on one line share one: q3 = q4)")
     p.add_argument("--no-frames", action="store_true", help="do not draw the site frames")
     p.set_defaults(func=_cmd_render)
 
@@ -401,6 +436,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a folder of instructor check files, graded too (hidden checks)")
     p.add_argument("--no-hidden", action="store_true",
                    help="leave out the hidden checks")
+    p.add_argument("--lang", type=_lang, metavar="LANG",
+                   help="the feedback's language: ko (Korean, the exercises' language) or en "
+                   "(English); default $LAB_LANG if set, else ko")
     p.set_defaults(func=_cmd_grade)
 
     p = sub.add_parser(
@@ -416,6 +454,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a folder of instructor check files to bundle as hidden checks")
     p.add_argument("--exercise", type=int, action="append", metavar="N",
                    help="grade only exercise N (repeatable; for an assignment per exercise)")
+    p.add_argument("--lang", type=_lang, default="ko", metavar="LANG",
+                   help="the students' feedback language: ko (Korean, default) or en "
+                   "(English); LAB_LANG in the assignment's environment overrides it")
     p.set_defaults(func=_cmd_gradescope)
     return parser
 

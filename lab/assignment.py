@@ -70,6 +70,14 @@ parameter: the grader reads the graded function's name off the check files (help
         _grade(student, cases, "my_robot_dh_table", "/path/to/my_robot.xml")
 
 (the model path is read in the trusted check process, never by the student's code).
+
+Language
+--------
+``Verdict.reason``, :func:`grade_table`'s feedback and the ``ValueError`` for a table that
+cannot be checked come from :mod:`lab.locale` (area ``assignment``), in the language in use when
+the table is checked (Korean unless ``LAB_LANG=en`` or ``lab.locale.use("en")``); the mistake
+names (``Verdict.mistake``: ``"alpha_sign"``, ``"standard_dh"``, …) are the same in every
+language.
 """
 
 from __future__ import annotations
@@ -81,6 +89,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from lab.locale import say
 
 __all__ = ["Verdict", "check_table", "grade_table", "model_joints"]
 
@@ -180,27 +190,27 @@ def _rows(rows, n: int) -> np.ndarray:
     try:
         rows = list(rows)
     except TypeError:
-        raise ValueError(f"rows must be a sequence of {n} rows (alpha_prev, a_prev, d, theta); "
-                         f"got {type(rows).__name__}") from None
+        raise ValueError(say("assignment.rows.not_sequence", n=n,
+                             type=type(rows).__name__)) from None
     if len(rows) != n:
-        raise ValueError(f"expected {n} rows (one per joint) of (alpha_prev, a_prev, d, theta); "
-                         f"got {len(rows)} rows")
+        raise ValueError(say("assignment.rows.count", n=n, count=len(rows)))
     out = np.empty((n, 4))
     for i, row in enumerate(rows):
         try:
             row = list(row)
         except TypeError:
-            raise ValueError(f"row {i + 1} must be 4 numbers (alpha_prev, a_prev, d, theta); "
-                             f"got {row!r}") from None
+            raise ValueError(say("assignment.rows.row_not_sequence", row=i + 1,
+                                 value=repr(row))) from None
         if len(row) != 4:
-            raise ValueError(f"row {i + 1} must have 4 numbers (alpha_prev, a_prev, d, theta); "
-                             f"got {len(row)}")
+            raise ValueError(say("assignment.rows.row_length", row=i + 1, count=len(row)))
         for k, v in enumerate(row):
             if isinstance(v, bool) or not isinstance(v, numbers.Real | np.number) or \
                     isinstance(v, complex | np.complexfloating):
-                raise ValueError(f"row {i + 1}, entry {k + 1} must be a number; got {v!r}")
+                raise ValueError(say("assignment.rows.not_number", row=i + 1, entry=k + 1,
+                                     value=repr(v)))
             if not math.isfinite(float(v)):
-                raise ValueError(f"row {i + 1}, entry {k + 1} must be finite; got {v!r}")
+                raise ValueError(say("assignment.rows.not_finite", row=i + 1, entry=k + 1,
+                                     value=repr(v)))
             out[i, k] = float(v)
     return out
 
@@ -446,24 +456,19 @@ def _fixes(table, types, i, mj, signs, W):
         std = Chain([DHRow(alpha=x[0], a=x[1], d=x[2], theta=x[3]) for x in table],
                     convention="standard").to_modified()
         fixed = np.array([(x.alpha, x.a, x.d, x.theta) for x in std.rows])
-        out.append(("standard_dh", f"this is a standard-DH row (row {k}): in the modified "
-                    f"convention row {k} holds α_{k - 1}, a_{k - 1}, the twist and length of "
-                    f"the link before joint {k}, and ⁱ⁻¹D_i = Rot_x(α_{{i-1}}) Trans_x(a_{{i-1}}) "
-                    f"Rot_z(θ_i) Trans_z(d_i)", fixed, i))
+        out.append(("standard_dh", say("assignment.standard_dh", k=k, prev=k - 1), fixed, i))
     except ValueError:
         pass
     for r in (i, i - 1):
         if r >= 1 and table[r, 0] != 0 and abs(abs(table[r, 0]) - math.pi) > 1e-12:
             fixed = table.copy()
             fixed[r, 0] = -fixed[r, 0]
-            out.append(("alpha_sign", f"α_{r} has the wrong sign (row {r + 1}): α_{r} is the "
-                        f"angle from z_{r} to z_{r + 1} about x_{r}, by the right-hand rule",
+            out.append(("alpha_sign", say("assignment.alpha_sign", r=r, row=r + 1, next=r + 1),
                         fixed, r))
     if table[i, 1] != 0:
         fixed = table.copy()
         fixed[i, 1] = -fixed[i, 1]
-        out.append(("a_sign", f"a_{k - 1} has the wrong sign (row {k}): a_{k - 1} is measured "
-                    f"along x_{k - 1}, from z_{k - 1} to z_{k}", fixed, i))
+        out.append(("a_sign", say("assignment.a_sign", k=k, prev=k - 1), fixed, i))
     try:
         out += _value_fixes(table, i, mj, signs, W)
     except (ValueError, np.linalg.LinAlgError):
@@ -471,14 +476,12 @@ def _fixes(table, types, i, mj, signs, W):
     if table[i, 1] != table[i, 2]:
         fixed = table.copy()
         fixed[i, 1], fixed[i, 2] = table[i, 2], table[i, 1]
-        out.append(("swapped_a_d", f"a and d swapped in row {k}: a_{k - 1} is along x_{k - 1} "
-                    f"(the common normal), d_{k} along z_{k}", fixed, i))
+        out.append(("swapped_a_d", say("assignment.swapped_a_d", k=k, prev=k - 1), fixed, i))
     for delta, text in ((math.pi / 2, "+π/2"), (-math.pi / 2, "−π/2"), (math.pi, "π")):
         fixed = table.copy()
         fixed[i - 1, 3] += delta
-        out.append(("theta_offset", f"x_{k - 1} is not along the common normal of z_{k - 1} "
-                    f"and z_{k}: θ_{k - 1} needs {text} more (a missing θ offset in row "
-                    f"{k - 1}?)", fixed, i - 1))
+        out.append(("theta_offset", say("assignment.theta_offset", k=k, prev=k - 1, offset=text),
+                    fixed, i - 1))
     return out
 
 
@@ -496,17 +499,15 @@ def _value_fixes(table, i, mj, signs, W):
                    and table[i, 1] != table[i, 2])
         if swapped:
             fixed[i, 2] = table[i, 1]
-            out.append(("swapped_a_d", f"a and d swapped in row {k}: a_{k - 1} is along "
-                        f"x_{k - 1} (the common normal), d_{k} along z_{k}", fixed, i))
+            out.append(("swapped_a_d", say("assignment.swapped_a_d", k=k, prev=k - 1), fixed, i))
         else:
-            out.append(("a_off", f"a_{k - 1} is off (row {k}): z_{k} is {_num(p[0])} m from "
-                        f"z_{k - 1} along x_{k - 1}, not {_num(table[i, 1])} m", fixed, i))
+            out.append(("a_off", say("assignment.a_off", k=k, prev=k - 1, right=_num(p[0]),
+                                     given=_num(table[i, 1])), fixed, i))
         if abs(v[1]) > 1e-9:
             delta = p[2] - p[1] * v[2] / v[1]
             fixed = table.copy()
             fixed[i - 1, 2] += delta
-            out.append(("d_off", f"d_{k - 1} is off by {_num(delta)} m (row {k - 1}): O_{k - 1} "
-                        f"must be where the common normal of z_{k - 1} and z_{k} meets z_{k - 1}",
+            out.append(("d_off", say("assignment.d_off", k=k, prev=k - 1, delta=_num(delta)),
                         fixed, i - 1))
     return out
 
@@ -529,13 +530,12 @@ def _diagnose(table, types, mj, i, err, signs, W, tol):
         return reason, mistake, (r + 1, tuple(float(x) for x in fixed[r]))
     if err["direction"] > tol:
         angle = math.degrees(err["direction"])
-        return (f"z_{k} is not on joint {k}'s axis: it is not parallel to it but "
-                f"{angle:.4g}° apart (α_{k - 1}?)", "not_parallel", None)
+        return (say("assignment.not_parallel", k=k, prev=k - 1, angle=f"{angle:.4g}"),
+                "not_parallel", None)
     if err["position"] > tol:
-        return (f"z_{k} is not on joint {k}'s axis: it is parallel but {err['position']:.6g} m "
-                f"away (a_{k - 1} or d_{k - 1}?)", "parallel_offset", None)
-    return (f"B_{k} does not move rigidly with link {k}: x_{k} is not along the common normal",
-            "not_rigid", None)
+        return (say("assignment.parallel_offset", k=k, prev=k - 1,
+                    distance=f"{err['position']:.6g}"), "parallel_offset", None)
+    return say("assignment.not_rigid", k=k), "not_rigid", None
 
 
 # ------------------------------------------------------------------------------------- grading
@@ -560,30 +560,29 @@ def grade_table(student, cases, func: str, model, *, tol: float = 1e-6, seed: in
         verdict = check_table(m, got, types, seed=seed, tol=tol)
     except ValueError as exc:
         for k, key in keys.items():
-            cases.check(False, input=f"{func}(): frame B_{k} on joint {k}'s axis", got=got,
-                        func=func, key=key, tol=tol, note=f"Your table cannot be checked: {exc}")
+            cases.check(False, input=say("assignment.input", func=func, k=k), got=got,
+                        func=func, key=key, tol=tol, note=say("assignment.unusable", error=exc))
         return None
     rows = np.asarray(got, dtype=float)
     for k, key in keys.items():
         ok = verdict.ok or k < verdict.frame
         note = mistake = None
         if not ok and k == verdict.frame:
-            mistake = f"{verdict.reason}."
-            note = (f"B_{k} is the first wrong frame (B_1 … B_{k - 1} are right; "
-                    f"tolerance {tol:g} on positions and directions).")
+            mistake = say("assignment.mistake", reason=verdict.reason)
+            note = say("assignment.first_wrong", k=k, prev=k - 1, tol=f"{tol:g}")
             if verdict.expected_row is not None:
                 r, row = verdict.expected_row
-                note += (f" Row {r} (α_{r - 1}, a_{r - 1}, d_{r}, θ_{r}): yours is "
-                         f"{_row_text(rows[r - 1])}, a correct one {_row_text(row)}.")
+                note += say("assignment.row", r=r, prev=r - 1, yours=_row_text(rows[r - 1]),
+                            right=_row_text(row))
         elif not ok:
-            note = f"B_{k} comes after the first wrong frame, B_{verdict.frame}."
+            note = say("assignment.after", k=k, first=verdict.frame)
         got_row = expected = None
         if not ok:
             r = verdict.expected_row[0] if verdict.expected_row is not None else k
             got_row = rows[r - 1]
             if verdict.expected_row is not None and k == verdict.frame:
                 expected = np.asarray(verdict.expected_row[1])
-        cases.check(ok, input=f"{func}(): frame B_{k} on joint {k}'s axis", func=func,
+        cases.check(ok, input=say("assignment.input", func=func, k=k), func=func,
                     key=key, tol=tol, got=got_row, expected=expected, note=note,
                     mistake=mistake)
     return verdict

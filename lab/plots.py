@@ -26,6 +26,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 
 from lab.dh import Chain, format_angle
+from lab.locale import say
 from lab.rotations import (
     cardan_xyz_rates,
     euler_zxz_rates,
@@ -37,9 +38,13 @@ from lab.rotations import (
 from lab.transforms import check_transform
 
 __all__ = [
+    "KOREAN_FAMILY",
+    "LATIN_FAMILY",
     "animate_gimbal_lock",
     "dh_parameters",
     "draw_frame",
+    "fit_fonts",
+    "korean_font_path",
     "plot_cardan_rates",
     "plot_chain",
     "plot_dh_parameters",
@@ -48,6 +53,7 @@ __all__ = [
     "plot_gimbal_singular_values",
     "plot_workspace",
     "save_all",
+    "use_korean_font",
 ]
 
 #: Font sizes (pt) for slides; nothing is drawn smaller than 12 pt.
@@ -83,6 +89,142 @@ _GIMBALS = {
 
 
 # ---------------------------------------------------------------------------------------------
+# the Hangul font
+# ---------------------------------------------------------------------------------------------
+
+#: The font family for Hangul text, shipped as NanumGothic.ttf (SIL OFL) by the
+#: ``koreanize-matplotlib`` distribution, a dependency of the lab.
+KOREAN_FONT = "NanumGothic"
+#: The distribution that ships it, and the file's place in it (and its bold face's).
+KOREAN_FONT_DIST = "koreanize-matplotlib"
+KOREAN_FONT_FILE = "fonts/NanumGothic.ttf"
+KOREAN_BOLD_FILE = "fonts/NanumGothicBold.ttf"
+#: Two fallback lists of font families (matplotlib takes each glyph from the first family that
+#: has it, in plain text). Mathtext (any text with ``$…$``) draws its non-math part, and
+#: ``\mathdefault`` (the log axes' tick labels 10⁻¹), with the FIRST family alone, so:
+#: a text with Hangul is drawn with KOREAN_FAMILY (NanumGothic first: its Hangul, and Latin,
+#: digits, ψ φ ω; NanumGothic has no ϑ and no minus sign − U+2212, which then come from DejaVu
+#: Sans in plain text, but not in the non-math part of a mathtext string: write them as math
+#: there, ``$\vartheta$``, ``$-1$``); every other text, and every tick label, with
+#: LATIN_FAMILY (DejaVu Sans first: Greek, the minus sign). :func:`fit_fonts` chooses.
+KOREAN_FAMILY = [KOREAN_FONT, "DejaVu Sans"]
+LATIN_FAMILY = ["DejaVu Sans", KOREAN_FONT]
+#: The ``rcParams["figure.hooks"]`` entry :func:`use_korean_font` adds: every pyplot figure gets
+#: :func:`fit_fonts` before each drawing.
+FIGURE_HOOK = "lab.plots:korean_figure_hook"
+# the families fit_fonts may change (a family the caller chose stays)
+_DEFAULT_FAMILIES = (KOREAN_FAMILY, LATIN_FAMILY, ["sans-serif"], ["DejaVu Sans"])
+_HANGUL = re.compile("[\u1100-\u11ff\u3130-\u318f\uac00-\ud7af]")
+
+
+def korean_font_path() -> Path:
+    """The file NanumGothic.ttf of the installed ``koreanize-matplotlib``, found without
+    importing that package (its import needs ``distutils``, which Python 3.12 no longer has):
+    from its module spec's folder, else from the distribution's file list.
+
+    Raises ``RuntimeError`` saying what to install if the font is not there.
+    """
+    import importlib.metadata
+    import importlib.util
+
+    candidates = []
+    try:
+        spec = importlib.util.find_spec("koreanize_matplotlib")  # a top-level name: no import
+    except (ImportError, ValueError):
+        spec = None
+    if spec is not None and spec.submodule_search_locations:
+        candidates += [Path(d) / KOREAN_FONT_FILE for d in spec.submodule_search_locations]
+    try:
+        files = importlib.metadata.files(KOREAN_FONT_DIST) or []
+    except importlib.metadata.PackageNotFoundError:
+        files = []
+    candidates += [Path(f.locate()) for f in files if str(f).endswith("/NanumGothic.ttf")]
+    for path in candidates:
+        if path.is_file():
+            return path
+    raise RuntimeError(
+        f"the Hangul font {KOREAN_FONT} is missing: it ships with the Python package "
+        f"{KOREAN_FONT_DIST} (a dependency of the lab); install it with "
+        f"`pip install {KOREAN_FONT_DIST}` (or reinstall the lab: `pip install -e .`)")
+
+
+@functools.cache
+def _korean_font_added() -> bool:
+    """Add NanumGothic to matplotlib's font manager once; False if it is not installed (the
+    figures then draw their English or mathematical text as before)."""
+    from matplotlib import font_manager
+
+    try:
+        path = korean_font_path()
+    except RuntimeError:
+        return False
+    manager = font_manager.fontManager
+    if not any(f.name == KOREAN_FONT for f in manager.ttflist):
+        bold = path.parent.parent / KOREAN_BOLD_FILE
+        if bold.is_file():
+            # the family's Bold face, for bold labels (the DH frames' names); its file says
+            # weight 600, so a "bold" (700) text would log "Failed to find font weight bold"
+            manager.ttflist.append(font_manager.FontEntry(
+                fname=str(bold), name=KOREAN_FONT, style="normal", variant="normal",
+                weight=700, stretch="normal", size="scalable"))
+        manager.addfont(str(path))  # also clears the font manager's lookup cache
+    return True
+
+
+def use_korean_font() -> Path:
+    """Make matplotlib draw Hangul (idempotent): add NanumGothic (:func:`korean_font_path`, and
+    its bold face) to matplotlib's font manager, set ``rcParams["font.family"]`` to
+    :data:`KOREAN_FAMILY` and add :data:`FIGURE_HOOK` to ``rcParams["figure.hooks"]``, so that
+    every pyplot figure draws each text with the family it needs (:func:`fit_fonts`): Korean
+    titles and labels get their glyphs from NanumGothic, Greek letters and the minus sign (in
+    tick labels too) from DejaVu Sans; mathtext (``r"$\\vartheta$"``) keeps its own fonts.
+    Returns the font file.
+
+    ``lab.notebook.setup()`` calls it. Raises ``RuntimeError`` if the font is not installed.
+    """
+    path = korean_font_path()  # the clear error when it is missing
+    _korean_font_added()
+    mpl.rcParams["font.family"] = list(KOREAN_FAMILY)
+    hooks = list(mpl.rcParams["figure.hooks"])
+    if FIGURE_HOOK not in hooks:
+        mpl.rcParams["figure.hooks"] = [*hooks, FIGURE_HOOK]
+    return path
+
+
+def fit_fonts(fig) -> None:
+    """Give each text of ``fig`` the font family it needs: :data:`KOREAN_FAMILY` to a text with
+    Hangul, :data:`LATIN_FAMILY` to the others and to every tick label (texts whose family was
+    chosen by their maker, not the default, are left alone). Idempotent; cheap."""
+    from matplotlib.text import Text
+
+    if fig is None or not _korean_font_added():
+        return
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis, getattr(ax, "zaxis", None)):
+            if axis is not None and axis._major_tick_kw.get("labelfontfamily") != LATIN_FAMILY:
+                axis.set_tick_params(which="both", labelfontfamily=list(LATIN_FAMILY))
+    for text in fig.findobj(Text):
+        family = list(text.get_fontfamily())
+        if family in _DEFAULT_FAMILIES:
+            want = KOREAN_FAMILY if _HANGUL.search(text.get_text()) else LATIN_FAMILY
+            if family != want:
+                text.set_fontfamily(list(want))
+
+
+def korean_figure_hook(fig) -> None:
+    """The ``figure.hooks`` function (:data:`FIGURE_HOOK`): :func:`fit_fonts` just before each
+    drawing of ``fig`` (its texts are known only then)."""
+    draw = fig.draw
+
+    @functools.wraps(draw)
+    def fitted_draw(renderer, *args, **kwargs):
+        fit_fonts(fig)
+        return draw(renderer, *args, **kwargs)
+
+    fig.draw = fitted_draw
+
+
+# ---------------------------------------------------------------------------------------------
 # helpers
 # ---------------------------------------------------------------------------------------------
 
@@ -95,8 +237,11 @@ def _slide_style():
     Jupyter session is drawn inside it, leaving it also resets ``interactive`` (set while the
     inline backend was being chosen) and inline display stops.
     """
-    saved = {key: mpl.rcParams[key] for key in _RC}
-    mpl.rcParams.update(_RC)
+    rc = dict(_RC)
+    if _korean_font_added():
+        rc["font.family"] = list(LATIN_FAMILY)  # fit_fonts gives Hangul texts KOREAN_FAMILY
+    saved = {key: mpl.rcParams[key] for key in rc}
+    mpl.rcParams.update(rc)
     try:
         yield
     finally:
@@ -109,7 +254,9 @@ def _styled(func):
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
         with _slide_style():
-            return func(*args, **kwargs)
+            fig = func(*args, **kwargs)
+            fit_fonts(fig)
+        return fig
 
     return wrapper
 
@@ -226,7 +373,7 @@ def draw_frame(ax, D, name=None, length: float = 0.1, linewidth: float = 2.5,
 
 
 def _triad_legend(ax, extra=()):
-    handles = [Line2D([], [], color=c, lw=3, label=f"{a} axis")
+    handles = [Line2D([], [], color=c, lw=3, label=say("plots.axis", axis=a))
                for c, a in zip(AXIS_COLOURS, "xyz", strict=True)]
     ax.legend(handles=[*handles, *extra], loc="upper left", fontsize=FONT["legend"])
 
@@ -281,11 +428,12 @@ def plot_chain(chain: Chain, q, ax=None, tool: bool = True, frame_length: float 
     _label_3d(ax)
     ax.view_init(elev=22, azim=-55)
     if title is None:
-        unit = "rad" if all(r.revolute for r in chain.rows) else "rad and m"
+        unit = (say("plots.unit_rad") if all(r.revolute for r in chain.rows)
+                else say("plots.unit_rad_m"))
         values = ", ".join(f"{v:.3g}" for v in q)
-        title = f"DH frames at q = ({values}) {unit}"
+        title = say("plots.chain_title", values=values, unit=unit)
     ax.set_title(title, fontsize=FONT["title"])
-    _triad_legend(ax, [Line2D([], [], color="0.3", lw=5, label="links")])
+    _triad_legend(ax, [Line2D([], [], color="0.3", lw=5, label=say("plots.links"))])
     return fig
 
 
@@ -444,7 +592,8 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
         ends = np.array([o - half * z, o + half * z])
         ax.plot(*ends.T, color="tab:blue", lw=1.4, ls="-.", alpha=0.8, zorder=1,
                 gid=f"joint_axis_{i}")
-        put(*(o + 1.06 * half * z), f"$z_{{{i}}}$ (joint {i})", color="tab:blue",
+        put(*(o + 1.06 * half * z), say("plots.joint_axis", z=f"$z_{{{i}}}$", i=i),
+            color="tab:blue",
                 fontsize=FONT["text"], ha="center", va="center", zorder=10,
                 gid=f"label:joint_axis_{i}")
 
@@ -537,17 +686,22 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
     _place_labels(ax, labels, step=0.07 * size)
     if title is None:
         values = ", ".join(f"{v:.3g}" for v in q)
-        unit = "rad" if all(r.revolute for r in mod.rows) else "rad and m"
-        source = " (converted from a standard table)" if converted else ""
-        title = f"Modified DH parameters{source} at q = ({values}) {unit}"
+        unit = (say("plots.unit_rad") if all(r.revolute for r in mod.rows)
+                else say("plots.unit_rad_m"))
+        source = say("plots.dh_converted") if converted else ""
+        title = say("plots.dh_title", source=source, values=values, unit=unit)
     ax.set_title(title, fontsize=FONT["title"])
-    handles = [Line2D([], [], color=DH_COLOURS["a"], lw=5, label=r"$a_{i-1}$ along $x_{i-1}$"),
-               Line2D([], [], color=DH_COLOURS["d"], lw=5, label=r"$d_i$ along $z_i$"),
+    x_prev, z_i = r"$x_{i-1}$", "$z_i$"
+    handles = [Line2D([], [], color=DH_COLOURS["a"], lw=5,
+                      label=say("plots.legend_a", a=r"$a_{i-1}$", x=x_prev)),
+               Line2D([], [], color=DH_COLOURS["d"], lw=5,
+                      label=say("plots.legend_d", d="$d_i$", z=z_i)),
                Line2D([], [], color=DH_COLOURS["alpha"], lw=3.5,
-                      label=r"$\alpha_{i-1}$ about $x_{i-1}$"),
+                      label=say("plots.legend_alpha", alpha=r"$\alpha_{i-1}$", x=x_prev)),
                Line2D([], [], color=DH_COLOURS["theta"], lw=3.5,
-                      label=r"$\theta_i$ about $z_i$"),
-               Line2D([], [], color="tab:blue", lw=1.4, ls="-.", label="joint axis $z_i$")]
+                      label=say("plots.legend_theta", theta=r"$\theta_i$", z=z_i)),
+               Line2D([], [], color="tab:blue", lw=1.4, ls="-.",
+                      label=say("plots.legend_joint_axis", z=z_i))]
     ax.legend(handles=handles, loc="upper left", fontsize=FONT["legend"], framealpha=0.9)
     if table:
         _dh_table_text(fig, rows, ax)
@@ -567,6 +721,7 @@ def _place_labels(ax, labels, step: float) -> None:
 
     texts = [ax.text(*pos, text, **kw) for pos, text, kw in labels]
     fig = ax.figure
+    fit_fonts(fig)  # before this first drawing: the Korean labels need the Korean font
     canvas = fig.canvas if hasattr(fig.canvas, "get_renderer") else FigureCanvasAgg(fig)
     canvas.draw()
     renderer = canvas.get_renderer()
@@ -611,9 +766,10 @@ def _dh_table_text(fig, rows, ax) -> None:
         lines.append(f"{r['i']:>2}  {format_angle(r['alpha']):>8}  {r['a']:>8.4g}  "
                      f"{r['d']:>8.4g}  {format_angle(r['theta']):>8}")
     text = ("\n".join(lines).replace("-", "−")
-            + "\n\nlengths in m, angles in rad;\nzeros are not drawn")
+            + "\n\n" + say("plots.dh_table_note"))
     x = 0.70 if ax.get_position().x1 < 0.9 else 0.02
-    fig.text(x, 0.5, text, family="monospace", fontsize=FONT["text"], va="center",
+    family = ["DejaVu Sans Mono", KOREAN_FONT] if _korean_font_added() else "monospace"
+    fig.text(x, 0.5, text, family=family, fontsize=FONT["text"], va="center",
              ha="left", gid="dh_table",
              bbox={"boxstyle": "round,pad=0.5", "fc": "0.96", "ec": "0.6"})
 
@@ -646,10 +802,10 @@ def _rate_plot(ax, x, rates, names, singular, trig, source, title, sub):
         y = np.where(mags[:, k] > 0, mags[:, k], np.nan)
         label = rf"$|\dot{name}|$"
         if np.all(np.isnan(y)):
-            label += " (= 0, not on a log scale)"
+            label += say("plots.rate_zero")
         (line,) = ax.plot(x, y, color=styles[k][0], ls=styles[k][1], lw=2.5, label=label)
         line.set_gid(gid)
-    (line,) = ax.plot(x, norm, color="black", lw=3, alpha=0.75, label="norm of the rates")
+    (line,) = ax.plot(x, norm, color="black", lw=3, alpha=0.75, label=say("plots.rate_norm"))
     line.set_gid("norm")
     # the lecture's 1/sin ϑ (or 1/cos β) scaling, matched to the norm closest to the singularity
     dist = np.abs(np.sin(x)) if trig == "sin" else np.abs(np.cos(x))
@@ -658,17 +814,19 @@ def _rate_plot(ax, x, rates, names, singular, trig, source, title, sub):
     symbol = names[1][0]
     if c > 0:
         (line,) = ax.plot(x, c / dist, color="tab:red", ls="--", lw=2,
-                          label=rf"$c\,/\,|\{trig}\,{symbol}|$ ({source}), $c$ = {c:.3g} rad/s")
+                          label=say("plots.rate_overlay", expr=rf"$c\,/\,|\{trig}\,{symbol}|$",
+                                    source=source, c=f"$c$ = {c:.3g} rad/s"))
         line.set_gid("overlay")
     for s in singular:
         ax.axvline(s, color="0.4", ls=":", lw=2, gid="singular")
-    ax.plot([], [], color="0.4", ls=":", lw=2, label=rf"singular: $\{trig}\,{symbol} = 0$")
+    ax.plot([], [], color="0.4", ls=":", lw=2,
+            label=say("plots.singular", expr=rf"$\{trig}\,{symbol} = 0$"))
     _pi_ticks(ax, x.min() - 1e-3, x.max() + 1e-3)
     ax.set_xlim(min(singular) - 0.05, max(singular) + 0.05)
     # the bounded rates set the bottom; a rate crossing zero (a dip) may leave the axes there
     ax.set_ylim(10 ** (math.floor(math.log10(norm.min())) - 1), 10 * norm.max())
     ax.set_xlabel(rf"${symbol}$ (rad)")
-    ax.set_ylabel("|angle rate| (rad/s)")
+    ax.set_ylabel(say("plots.rate_ylabel"))
     ax.set_title(f"{title}\n{sub}", fontsize=FONT["title"])
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(loc="upper center", fontsize=FONT["legend"], ncol=2, framealpha=0.9)
@@ -712,10 +870,10 @@ def plot_euler_rates(omega_body=(0.0, 1.0, 0.0), theta=None, ax=None, psi: float
     return _rate_plot(
         ax, theta, rates,
         [(r"\psi", "psi_dot"), (r"\vartheta", "theta_dot"), (r"\varphi", "phi_dot")],
-        singular or [0.0], "sin", "lecture",
-        f"Z-X-Z Euler rates for a constant body ω = {_fmt_vec(omega)} rad/s",
-        rf"$\psi$ = {psi:g} rad, $\varphi$ = {phi:g} rad: $\dot\psi$ and $\dot\varphi$ "
-        r"grow like $1/\sin\vartheta$",
+        singular or [0.0], "sin", say("plots.source_lecture"),
+        say("plots.euler_title", omega=_fmt_vec(omega)),
+        say("plots.rate_sub", params=rf"$\psi$ = {psi:g} rad, $\varphi$ = {phi:g} rad",
+            a=r"$\dot\psi$", b=r"$\dot\varphi$", like=r"$1/\sin\vartheta$"),
     )
 
 
@@ -744,10 +902,10 @@ def plot_cardan_rates(omega_body=(1.0, 0.0, 0.0), beta=None, ax=None, alpha: flo
     return _rate_plot(
         ax, beta, rates,
         [(r"\alpha", "alpha_dot"), (r"\beta", "beta_dot"), (r"\gamma", "gamma_dot")],
-        singular or [math.pi / 2], "cos", "derived; errata.md#e5",
-        f"Cardan X-Y-Z rates for a constant body ω = {_fmt_vec(omega)} rad/s",
-        rf"$\alpha$ = {alpha:g} rad, $\gamma$ = {gamma:g} rad: $\dot\alpha$ and "
-        r"$\dot\gamma$ grow like $1/\cos\beta$",
+        singular or [math.pi / 2], "cos", say("plots.source_derived"),
+        say("plots.cardan_title", omega=_fmt_vec(omega)),
+        say("plots.rate_sub", params=rf"$\alpha$ = {alpha:g} rad, $\gamma$ = {gamma:g} rad",
+            a=r"$\dot\alpha$", b=r"$\dot\gamma$", like=r"$1/\cos\beta$"),
     )
 
 
@@ -789,34 +947,37 @@ def plot_gimbal_singular_values(model_path=None, which: str = "zxz", ax=None, n:
         trig = r"\cos\vartheta" if which == "zxz" else r"\sin\beta"
         for k, y in enumerate((np.sqrt(1 + c), np.ones_like(c), np.sqrt(1 - c))):
             ax.plot(angles, y, color="black", ls="--", lw=1.3,
-                    label=rf"closed form $\sqrt{{1 \pm |{trig}|}}$, 1" if k == 0 else None)
+                    label=say("plots.closed_form", expr=rf"$\sqrt{{1 \pm |{trig}|}}$")
+                    if k == 0 else None)
     middle = tex[1]
     for s in singular:
         ax.axvline(s, color="0.4", ls=":", lw=2, gid="singular")
         ha = "left" if s == min(singular) else "right"
-        ax.annotate(f"rank 2\n(${middle}$ = {_pi_label(s)})", xy=(s, 0.0),
+        ax.annotate(say("plots.rank_2", angle=f"${middle}$", value=_pi_math(s)), xy=(s, 0.0),
                     xytext=(s + (0.08 if ha == "left" else -0.08), 0.28),
                     ha=ha, fontsize=FONT["text"],
                     arrowprops={"arrowstyle": "->", "color": "0.3"})
-    ax.text(0.5 * (lo + hi), 0.55, "rank 3", ha="center", fontsize=FONT["label"])
+    ax.text(0.5 * (lo + hi), 0.55, say("plots.rank_3"), ha="center", fontsize=FONT["label"])
     _pi_ticks(ax, lo, hi)
     ax.set_xlim(lo - 0.05, hi + 0.05)
     ax.set_ylim(-0.05, 1.65)
     ax.set_xlabel(f"${middle}$ (rad)")
-    ax.set_ylabel(r"singular value of $J_\omega$ (dimensionless)")
-    seq = "Z-X-Z Euler" if which == "zxz" else "Cardan X-Y-Z"
+    ax.set_ylabel(say("plots.sv_ylabel", J=r"$J_\omega$"))
+    seq = say("plots.seq_zxz") if which == "zxz" else say("plots.seq_xyz")
     q = f"({names[0]}, {names[1]}, {names[2]}) = ({outer:g}, {names[1]}, {inner:g}) rad"
-    ax.set_title(f"{seq} gimbal: singular values of the angular Jacobian of K\n"
-                 f"MuJoCo mj_jacSite at q = {q}; linear y", fontsize=FONT["title"])
+    ax.set_title(say("plots.gimbal_title", seq=seq, q=q), fontsize=FONT["title"])
     ax.grid(True, alpha=0.3)
     ax.legend(loc="lower center", fontsize=FONT["legend"], ncol=2, framealpha=0.9)
     _ticks(ax)
     return fig
 
 
-def _pi_label(x: float) -> str:
+def _pi_math(x: float) -> str:
+    """A multiple of π/2 in mathtext ("$-\\pi/2$"): its minus sign is then a math glyph, which
+    a Korean text's font (NanumGothic, no U+2212) need not have."""
     k = round(x / (math.pi / 2))
-    return {0: "0", 1: "π/2", -1: "−π/2", 2: "π", -2: "−π"}.get(k, f"{x:.3g}")
+    tex = {0: "0", 1: r"\pi/2", -1: r"-\pi/2", 2: r"\pi", -2: r"-\pi"}.get(k)
+    return f"${tex}$" if tex is not None else f"${x:.3g}$"
 
 
 # ---------------------------------------------------------------------------------------------
@@ -859,12 +1020,11 @@ def plot_workspace(chain: Chain, n: int = 4000, seed: int = 0, ax=None, top_view
     sc = ax.scatter(*points.T, c=z, cmap="viridis", s=4, alpha=0.6, depthshade=False,
                     rasterized=True)
     ax.scatter(*base, color="black", marker="*", s=250, depthshade=False,
-               label=f"base {_tex('B0')}")
+               label=say("plots.base", b=_tex("B0")))
     _equal_3d(ax, np.vstack([points, base]), margin=0.02)
     _label_3d(ax)
     ax.view_init(elev=22, azim=-55)
-    ax.set_title(f"Workspace of {_tex(point)}: {n} random configurations",
-                 fontsize=FONT["title"])
+    ax.set_title(say("plots.workspace_title", point=_tex(point), n=n), fontsize=FONT["title"])
     ax.legend(loc="upper left", fontsize=FONT["legend"])
     cbar = (fig.colorbar(sc, cax=cax) if cax is not None
             else fig.colorbar(sc, ax=ax, shrink=0.7, pad=0.12))
@@ -873,11 +1033,12 @@ def plot_workspace(chain: Chain, n: int = 4000, seed: int = 0, ax=None, top_view
     if top is not None:
         top.scatter(points[:, 0], points[:, 1], c=z, cmap="viridis", s=4, alpha=0.6,
                     rasterized=True)
-        top.scatter(base[0], base[1], color="black", marker="*", s=250, label="base")
+        top.scatter(base[0], base[1], color="black", marker="*", s=250,
+                    label=say("plots.base_top"))
         top.set_aspect("equal")
         top.set_xlabel("x (m)")
         top.set_ylabel("y (m)")
-        top.set_title("top view (x-y plane)", fontsize=FONT["title"])
+        top.set_title(say("plots.top_view"), fontsize=FONT["title"])
         top.grid(True, alpha=0.3)
         top.legend(loc="upper right", fontsize=FONT["legend"])
         _ticks(top)
@@ -909,8 +1070,8 @@ def plot_frame_errors(report, ax=None, floor: float = ERROR_FLOOR):
     ax.set_yscale("log")
     rng = np.random.default_rng(0)
     handles = []
-    series = ((pos, -0.2, "tab:blue", "position error (m)"),
-              (rot, 0.2, "tab:orange", "rotation error (rad)"))
+    series = ((pos, -0.2, "tab:blue", say("plots.position_error")),
+              (rot, 0.2, "tab:orange", say("plots.rotation_error")))
     for errors, shift, colour, label in series:
         data = np.maximum(errors, floor)
         positions = np.arange(len(names)) + shift
@@ -926,19 +1087,18 @@ def plot_frame_errors(report, ax=None, floor: float = ERROR_FLOOR):
         handles.append(Line2D([], [], color=colour, marker="o", ls="", markersize=8,
                               label=label))
     handles.append(ax.axhline(report.tol, color="tab:red", ls="--", lw=2.5,
-                              label=f"tolerance {report.tol:g} (m or rad)"))
+                              label=say("plots.tolerance", tol=f"{report.tol:g}")))
     handles.append(ax.axhline(floor, color="0.5", ls=":", lw=1.5,
-                              label=f"exact zero, drawn at {floor:g}"))
+                              label=say("plots.exact_zero", floor=f"{floor:g}")))
     worst = max(float(np.max(pos, initial=0.0)), float(np.max(rot, initial=0.0)))
     ax.set_ylim(floor / 5, max(worst, report.tol) * 50)
     ax.set_xticks(range(len(names)), [_tex(nm) for nm in names])
     ax.set_xlim(-0.6, len(names) - 0.4)
-    ax.set_xlabel("frame (DH frame B_i and the tool)".replace("B_i", "$B_i$"))
-    ax.set_ylabel(f"error (m or rad; 0 drawn at {floor:g})")
+    ax.set_xlabel(say("plots.errors_xlabel", b="$B_i$"))
+    ax.set_ylabel(say("plots.errors_ylabel", floor=f"{floor:g}"))
     n = pos.shape[0]
     model = f" {report.model_name!r}" if report.model_name else ""
-    ax.set_title(f"DH chain vs MuJoCo model{model}: error of every frame\n"
-                 f"{n} configuration{'s' if n != 1 else ''}; worst {worst:.2g} m or rad",
+    ax.set_title(say("plots.errors_title", model=model, n=n, worst=f"{worst:.2g}"),
                  fontsize=FONT["title"])
     ax.grid(True, axis="y", alpha=0.3)
     ax.legend(handles=handles, loc="upper left", fontsize=FONT["legend"], ncol=2,
@@ -1001,7 +1161,7 @@ def animate_gimbal_lock(path, which: str = "zxz", frames: int = 40, outer: float
     middles = start + (end - start) * np.sin(0.5 * math.pi * np.linspace(0.0, 1.0, frames))
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    seq = "Z-X-Z Euler" if which == "zxz" else "Cardan X-Y-Z"
+    seq = say("plots.seq_zxz") if which == "zxz" else say("plots.seq_xyz")
     radii, half, widths = (1.0, 0.8, 0.55), (1.25, 1.05, 0.8), (8, 4, 3)
     with _slide_style():
         fig = plt.figure(figsize=(6.4, 6.4))
@@ -1017,24 +1177,28 @@ def animate_gimbal_lock(path, which: str = "zxz", frames: int = 40, outer: float
                     u = A[:, k]
                     axes.append(u)
                     ax.plot(*np.outer(u, [-h, h]), color=colour, lw=lw,
-                            label=f"${name}$ axis", solid_capstyle="butt")
+                            label=say("plots.gimbal_axis", name=f"${name}$"),
+                            solid_capstyle="butt")
                     ax.plot(*(A @ _circle(k, r)), color=colour, lw=2, alpha=0.6)
                 nose = rotations[2][:, 0] * 0.5
                 ax.quiver(0, 0, 0, *nose, color="black", lw=2.5, arrow_length_ratio=0.2,
-                          label="body $x_K$")
+                          label=say("plots.body_x", x="$x_K$"))
                 angle = math.degrees(math.acos(min(1.0, abs(float(axes[0] @ axes[2])))))
                 _equal_3d(ax, np.array([[-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]]), margin=0.0)
                 for axis, label in zip((ax.xaxis, ax.yaxis, ax.zaxis), "xyz", strict=True):
                     axis.set_ticks([-1.0, 0.0, 1.0])
-                    axis.set_label_text(f"$I_{label}$ (unit vectors)")
+                    axis.set_label_text(say("plots.unit_vectors", axis=f"$I_{label}$"))
                 _ticks(ax)
                 ax.view_init(elev=20, azim=-60)
-                head = f"{seq} gimbal: ${tex[1]}$ = {middle:.2f} rad"
-                tail = (f"GIMBAL LOCK: ${tex[0]}$ and ${tex[2]}$ axes aligned"
+                head = say("plots.lock_head", seq=seq, middle=f"${tex[1]}$",
+                           value=f"{middle:.2f}")
+                tail = (say("plots.lock_tail", a=f"${tex[0]}$", b=f"${tex[2]}$")
                         if abs(middle - end) < 1e-12 else
-                        f"angle between ${tex[0]}$ and ${tex[2]}$ axes: {angle:.0f}°")
+                        say("plots.angle_tail", a=f"${tex[0]}$", b=f"${tex[2]}$",
+                            angle=f"{angle:.0f}"))
                 ax.set_title(f"{head}\n{tail}", fontsize=FONT["title"])
                 ax.legend(loc="upper left", fontsize=FONT["legend"])
+                fit_fonts(fig)
                 writer.grab_frame()
         plt.close(fig)
     return path

@@ -1,9 +1,14 @@
 """MuJoCo offscreen rendering: a picture of a model at q, with its site frames drawn as triads.
 
-``render(model, q)`` returns an (H, W, 3) uint8 RGB image; ``save_png(image, path)`` writes it.
+``render(model, q)`` returns an (H, W, 3) uint8 RGB image; ``save_image(image, path)`` writes
+it as a PNG or a JPEG, by the path's suffix (``save_png`` only PNGs);
+``render_sequence(model, qs)`` renders many configurations in one OpenGL context.
 With ``frames=True`` every site is drawn as an RGB triad (x red, y green, z blue), which for the
 lab's models shows the DH frames B_0 … B_n and the tool P, exactly what the viewer shows with
-"Rendering → Frame → Site".
+"Rendering → Frame → Site"; ``labels=True`` names every distinct frame (coinciding ones
+grouped, "B0 = B1 = B2"), ``joint_axes=True`` draws the joint axes, labelled q1, q2, …;
+``background="light"`` gives a white background with dark labels, for slides
+(:mod:`lab.notebook` uses it).
 
 Offscreen rendering needs an OpenGL backend without a display: EGL or OSMesa. MuJoCo picks its
 backend from the environment variable ``MUJOCO_GL`` *when it is first imported*, so this module
@@ -29,8 +34,9 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["available_backend", "free_camera", "joint_axis_lines", "render", "save_png",
-           "site_group_labels", "site_groups"]
+__all__ = ["available_backend", "covering_camera", "free_camera", "image_format",
+           "joint_axis_labels", "joint_axis_lines", "project", "render", "render_sequence",
+           "save_image", "save_png", "site_group_labels", "site_groups"]
 
 #: Backends tried, in order, when MUJOCO_GL is not set.
 CANDIDATES = ("egl", "osmesa")
@@ -112,8 +118,10 @@ def _gl_context_class(backend: str):
     return mujoco.GLContext
 
 
-def _extent(model, data) -> tuple[np.ndarray, float]:
-    """Centre and radius (m) of the box around every non-plane geom and every site at ``data``."""
+def _bounds(model, data) -> tuple[np.ndarray, np.ndarray] | None:
+    """Corners (m) of the box around every non-plane geom and every site's triad (the site
+    and its frame's length, ``vis.scale.framelength`` model mean sizes, around it) at
+    ``data``; None if the model has neither."""
     import mujoco
 
     lo, hi = [], []
@@ -123,12 +131,62 @@ def _extent(model, data) -> tuple[np.ndarray, float]:
         lo.append(data.geom_xpos[~planes] - r)
         hi.append(data.geom_xpos[~planes] + r)
     if model.nsite:
-        lo.append(data.site_xpos)
-        hi.append(data.site_xpos)
+        triad = float(model.vis.scale.framelength * model.stat.meansize)
+        lo.append(data.site_xpos - triad)
+        hi.append(data.site_xpos + triad)
     if not lo:
+        return None
+    return np.min(np.vstack(lo), axis=0), np.max(np.vstack(hi), axis=0)
+
+
+def _extent(model, data) -> tuple[np.ndarray, float]:
+    """Centre and radius (m) of the box around every non-plane geom and every site at ``data``."""
+    box = _bounds(model, data)
+    if box is None:
         return np.array(model.stat.center), float(model.stat.extent)
-    lo, hi = np.min(np.vstack(lo), axis=0), np.max(np.vstack(hi), axis=0)
+    lo, hi = box
     return 0.5 * (lo + hi), max(0.5 * float(np.linalg.norm(hi - lo)), 1e-3)
+
+
+def covering_camera(model, qs, azimuth: float = 135.0, elevation: float = -25.0,
+                    distance: float | None = None, lookat=None):
+    """A free camera (as :func:`free_camera`) that sees ``model`` in every configuration of
+    ``qs`` (shape (n, nq)): aimed at the centre of the box around all of them, from a distance
+    at which that box fills the field of view (or from ``distance`` m, at ``lookat``, if
+    given). One camera for a steady view of a motion."""
+    available_backend()
+    import mujoco
+
+    from lab.sim import Sim
+
+    sim = model if isinstance(model, Sim) else Sim(model)
+    qs = sim.check_q(qs)
+    if qs.ndim != 2 or len(qs) == 0:
+        raise ValueError(f"qs must have shape (n, {sim.nq}) with n >= 1; got shape {qs.shape}")
+    m = sim.model
+    data = mujoco.MjData(m)
+    lo, hi = [], []
+    for q in qs:
+        data.qpos[:] = q
+        mujoco.mj_kinematics(m, data)
+        box = _bounds(m, data)
+        if box is not None:
+            lo.append(box[0])
+            hi.append(box[1])
+    if not lo:
+        return free_camera(sim, qs[0], azimuth, elevation, distance, lookat)
+    lo, hi = np.min(lo, axis=0), np.max(hi, axis=0)
+    radius = max(0.5 * float(np.linalg.norm(hi - lo)), 1e-3)
+    fovy = np.deg2rad(m.vis.global_.fovy)
+    return free_camera(
+        sim, qs[0], azimuth, elevation,
+        distance=FILL * radius / np.sin(fovy / 2) if distance is None else distance,
+        lookat=0.5 * (lo + hi) if lookat is None else lookat)
+
+
+#: The free camera's distance, in units of the distance at which the sphere around the model's
+#: box just fills MuJoCo's vertical field of view (a little more: room for the labels).
+FILL = 1.05
 
 
 def free_camera(model, q=None, azimuth: float = 135.0, elevation: float = -25.0,
@@ -137,8 +195,9 @@ def free_camera(model, q=None, azimuth: float = 135.0, elevation: float = -25.0,
 
     It aims at the centre of the box around the model's geoms (planes excluded) and sites at
     ``q`` (default qpos0), the model's extent in that configuration, from a distance at which
-    that box fills MuJoCo's vertical field of view (``model.vis.global_.fovy``); or from
-    ``distance`` (m) at ``lookat`` (world coordinates, m) if given.
+    the sphere around that box fills MuJoCo's vertical field of view
+    (``model.vis.global_.fovy``; times :data:`FILL`); or from ``distance`` (m) at ``lookat``
+    (world coordinates, m) if given.
     ``azimuth`` and ``elevation`` are in degrees (MuJoCo's convention: azimuth about the world
     z axis, elevation negative when looking down). ``model`` is a path, MJCF text, ``MjModel``
     or :class:`lab.sim.Sim`. Pass the same camera to :func:`render` of two models to see both
@@ -162,7 +221,7 @@ def free_camera(model, q=None, azimuth: float = 135.0, elevation: float = -25.0,
     cam.type = mujoco.mjtCamera.mjCAMERA_FREE
     cam.azimuth = float(azimuth)
     cam.elevation = float(elevation)
-    cam.distance = float(0.9 * radius / np.sin(fovy / 2) if distance is None else distance)
+    cam.distance = float(FILL * radius / np.sin(fovy / 2) if distance is None else distance)
     cam.lookat[:] = center if lookat is None else np.asarray(lookat, dtype=float)
     return cam
 
@@ -202,6 +261,15 @@ def _camera(sim, q, camera):
     )
 
 
+#: The backgrounds :func:`render` draws on: MuJoCo's own (black) or a light one for slides.
+BACKGROUNDS = ("dark", "light")
+def _background(value) -> str:
+    if not isinstance(value, str) or value not in BACKGROUNDS:
+        raise ValueError(f"background must be one of {', '.join(map(repr, BACKGROUNDS))}; "
+                         f"got {value!r}")
+    return value
+
+
 def _size(value, name: str) -> int:
     if isinstance(value, bool) or not isinstance(value, int | np.integer) or not (
             1 <= value <= 8192):
@@ -211,7 +279,8 @@ def _size(value, name: str) -> int:
 
 def render(model, q=None, width: int = 640, height: int = 480, frames: bool = True,
            camera=None, labels: bool = False, frame_scale: float = 1.0,
-           joint_axes: bool = False, joint_axis_length: float | None = None) -> np.ndarray:
+           joint_axes: bool = False, joint_axis_length: float | None = None,
+           background: str = "dark") -> np.ndarray:
     """An offscreen picture of ``model`` at ``q``: an (height, width, 3) uint8 RGB array.
 
     - ``model``: a path to an MJCF file, MJCF text, an ``MjModel`` or a :class:`lab.sim.Sim`;
@@ -221,33 +290,46 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
     - ``labels``: also write each site's name beside it; sites that coincide (the RRR's B_0,
       B_1 and B_2 at the shoulder) share one label, "B0 = B1 = B2" (:func:`site_groups`);
     - ``joint_axes``: draw each hinge or slide joint's axis as a thin line through its anchor,
-      numbered "joint 1" … in the model's joint order (MuJoCo's ``xanchor`` and ``xaxis`` at
-      ``q``): hinges yellow, slides magenta (a shorter, thicker line, so that a slide on a
-      hinge's line still shows); axes on one line share a label ("joints 3 = 4");
-      ``joint_axis_length`` is each line's half-length (m, default 0.45 of the model's radius
-      at ``q``);
+      labelled with its joint variable "q1" … (joint i moves q_i, in the model's joint order;
+      MuJoCo's ``xanchor`` and ``xaxis`` at ``q``): hinges yellow, slides magenta (a shorter,
+      thicker line, so that a slide on a hinge's line still shows); axes on one line share a
+      label ("q3 = q4"); ``joint_axis_length`` is each line's half-length (m, default 0.45 of
+      the model's radius at ``q``). The labels are language-neutral: MuJoCo's font has Latin
+      letters only;
     - ``frame_scale``: scales the triads' length and width (MuJoCo's ``vis.scale.framelength``
       and ``framewidth``, in units of the model's mean size);
     - ``camera``: None (:func:`free_camera` at ``q``, looking at the whole model), a dict of
       :func:`free_camera` options, a named camera of the model (or its id), or an
-      ``MjvCamera``.
+      ``MjvCamera``;
+    - ``background``: ``"dark"`` (MuJoCo's black sky) or ``"light"`` (a white backdrop behind
+      the model, for slides: :func:`_add_backdrop`); the labels are white on dark and
+      near-black (:data:`LABEL_RGB`) on light, each with a thin halo of the other colour.
 
     Bad input raises ``ValueError``; no working OpenGL backend raises ``RuntimeError``.
     """
-    width, height = _size(width, "width"), _size(height, "height")
-    backend = available_backend()
-    import mujoco
-
+    _size(width, "width"), _size(height, "height")
+    available_backend()  # choose MUJOCO_GL before MuJoCo is imported
     from lab.sim import Sim
 
     sim = model if isinstance(model, Sim) else Sim(model)
-    m = sim.model
-    data = mujoco.MjData(m)
     if q is not None:
         q = _one_q(sim, q)
-        data.qpos[:] = q
-    mujoco.mj_forward(m, data)
-    cam = _camera(sim, q, camera)
+    return render_sequence(sim, None if q is None else q[None], width=width, height=height,
+                           frames=frames, camera=camera, labels=labels, frame_scale=frame_scale,
+                           joint_axes=joint_axes, joint_axis_length=joint_axis_length,
+                           background=background)[0]
+
+
+def render_sequence(model, qs, width: int = 640, height: int = 480, frames: bool = True,
+                    camera=None, labels: bool = False, frame_scale: float = 1.0,
+                    joint_axes: bool = False, joint_axis_length: float | None = None,
+                    background: str = "dark") -> list[np.ndarray]:
+    """:func:`render` of every row of ``qs`` (shape (n, nq); None: the one picture at qpos0),
+    in one OpenGL context (much faster than n calls of :func:`render`): a list of n images.
+    The options are :func:`render`'s; ``camera=None`` aims a :func:`free_camera` at each row
+    (pass one camera for a steady view)."""
+    width, height = _size(width, "width"), _size(height, "height")
+    background = _background(background)
     scale = float(frame_scale)
     if not (np.isfinite(scale) and scale > 0):
         raise ValueError(f"frame_scale must be a positive number; got {frame_scale!r}")
@@ -256,6 +338,20 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
             and np.isfinite(joint_axis_length) and joint_axis_length > 0):
         raise ValueError(f"joint_axis_length must be a positive number of metres; "
                          f"got {joint_axis_length!r}")
+    backend = available_backend()
+    import mujoco
+
+    from lab.sim import Sim
+
+    sim = model if isinstance(model, Sim) else Sim(model)
+    m = sim.model
+    if qs is None:
+        rows = [None]
+    else:
+        qs = sim.check_q(qs)
+        if qs.ndim != 2:
+            raise ValueError(f"qs must have shape (n, {sim.nq}); got shape {qs.shape}")
+        rows = list(qs)
     bigger = width > m.vis.global_.offwidth or height > m.vis.global_.offheight
     if bigger or scale != 1.0:
         m = copy.copy(m)  # a larger buffer or other triads, without touching the caller's model
@@ -263,10 +359,11 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
         m.vis.global_.offheight = max(height, m.vis.global_.offheight)
         m.vis.scale.framelength *= scale
         m.vis.scale.framewidth *= scale
-
     option = mujoco.MjvOption()
     if frames:
         option.frame = mujoco.mjtFrame.mjFRAME_SITE
+    data = mujoco.MjData(m)
+    cameras = [_camera(sim, None if q is None else _one_q(sim, q), camera) for q in rows]
     try:
         context = _gl_context_class(backend)(width, height)
         context.make_current()
@@ -274,24 +371,125 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
         raise RuntimeError(f"cannot create an offscreen OpenGL context with "
                            f"MUJOCO_GL={backend}: {exc}. {INSTALL_HINT}.") from None
     mjr = None
+    images = []
     try:
         scene = mujoco.MjvScene(m, maxgeom=10000)
         mjr = mujoco.MjrContext(m, mujoco.mjtFontScale.mjFONTSCALE_150)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, mjr)
-        mujoco.mjv_updateScene(m, data, option, None, cam, mujoco.mjtCatBit.mjCAT_ALL, scene)
-        if joint_axes:
-            _add_joint_axes(m, data, scene, joint_axis_length)
-        if labels:
-            _add_site_labels(m, data, scene)
         viewport = mujoco.MjrRect(0, 0, width, height)
-        mujoco.mjr_render(viewport, scene, mjr)
-        image = np.empty((height, width, 3), dtype=np.uint8)
-        mujoco.mjr_readPixels(image, None, viewport, mjr)
+        for q, cam in zip(rows, cameras, strict=True):
+            data.qpos[:] = m.qpos0 if q is None else q
+            mujoco.mj_forward(m, data)
+            mujoco.mjv_updateScene(m, data, option, None, cam, mujoco.mjtCatBit.mjCAT_ALL, scene)
+            texts = _site_labels(m, data) if labels else []  # first: they keep their place
+            if joint_axes:
+                texts += _add_joint_axes(m, data, scene, joint_axis_length)
+            if background == "light":
+                _add_backdrop(m, scene, width / height)
+            mujoco.mjr_render(viewport, scene, mjr)
+            if texts:
+                _draw_texts(scene, mjr, texts, width, height, background)
+            image = np.empty((height, width, 3), dtype=np.uint8)
+            mujoco.mjr_readPixels(image, None, viewport, mjr)
+            images.append(np.ascontiguousarray(image[::-1]))  # OpenGL's rows run bottom to top
     finally:
         if mjr is not None:
             mjr.free()
         context.free()
-    return np.ascontiguousarray(image[::-1])  # OpenGL's rows run bottom to top
+    return images
+
+
+#: The backdrop of ``render(..., background="light")`` where nothing else is drawn (RGBA).
+LIGHT_BACKGROUND = (1.0, 1.0, 1.0, 1.0)
+#: The labels' colours (RGB, 0-1) on each background, and their halos'.
+LABEL_RGB = {"dark": (1.0, 1.0, 1.0), "light": (0.05, 0.05, 0.12)}
+HALO_RGB = {"dark": (0.0, 0.0, 0.0), "light": (1.0, 1.0, 1.0)}
+
+
+def _add_backdrop(model, scene, aspect: float) -> None:
+    """The light background: a large white box behind everything, across the camera's view
+    at half MuJoCo's far clipping distance (``vis.map.zfar`` model extents), glowing
+    (``emission`` 1: white whatever the lights and shadows). Being geometry, the model's edges
+    blend into it as into the dark sky (antialiasing) and its shadows do not fall on it."""
+    import mujoco
+
+    geom = _new_geom(scene)
+    if geom is None:
+        return
+    cam = mujoco.mjv_averageCamera(scene.camera[0], scene.camera[1])
+    forward, up = np.array(cam.forward, dtype=float), np.array(cam.up, dtype=float)
+    right = np.cross(forward, up)
+    distance = 0.5 * float(model.vis.map.zfar * model.stat.extent)
+    half = 2.0 * distance * np.tan(np.deg2rad(model.vis.global_.fovy) / 2) * max(aspect, 1.0)
+    centre = np.array(cam.pos, dtype=float) + distance * forward
+    mat = np.column_stack([right, up, forward])
+    mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_BOX, np.array([half, half, 1e-3 * half]),
+                        centre, mat.ravel(), np.array(LIGHT_BACKGROUND, dtype=np.float32))
+    geom.emission, geom.specular, geom.shininess, geom.reflectance = 1.0, 0.0, 0.0, 0.0
+    geom.castshadow = 0
+    geom.category = int(mujoco.mjtCatBit.mjCAT_DECOR)
+
+
+def project(scene, points, width: int, height: int) -> np.ndarray:
+    """Pixel (column, row from the top) of world points (m) in a ``width`` × ``height`` picture
+    of ``scene`` (after ``mjv_updateScene``): MuJoCo's mono camera, the average of the scene's
+    two eyes (``mjv_averageCamera``), with its frustum. Points behind the camera get NaN."""
+    import mujoco
+
+    cam = mujoco.mjv_averageCamera(scene.camera[0], scene.camera[1])
+    forward, up = np.array(cam.forward), np.array(cam.up)
+    right = np.cross(forward, up)
+    half_h = 0.5 * (cam.frustum_top - cam.frustum_bottom)
+    centre_y = 0.5 * (cam.frustum_top + cam.frustum_bottom)
+    half_w = half_h * width / height
+    out = []
+    for p in np.atleast_2d(np.asarray(points, dtype=float)):
+        rel = p - np.array(cam.pos)
+        depth = rel @ forward
+        if depth <= 0:
+            out.append((np.nan, np.nan))
+            continue
+        x = (rel @ right) * cam.frustum_near / depth
+        y = (rel @ up) * cam.frustum_near / depth
+        u = (x - cam.frustum_center) / half_w
+        v = (y - centre_y) / half_h
+        out.append(((u + 1) / 2 * width, (1 - v) / 2 * height))
+    return np.array(out)
+
+
+def _draw_texts(scene, mjr, texts, width: int, height: int, background: str) -> None:
+    """Write each (world point, text) beside the point's pixel, in the background's label
+    colour over a one-pixel halo (readable on the robot as on the sky)."""
+    import mujoco
+
+    font = mujoco.mjtFont.mjFONT_NORMAL
+    places = project(scene, [p for p, _ in texts], width, height)
+    colour, halo = LABEL_RGB[background], HALO_RGB[background]
+    char_width, char_height = np.asarray(mjr.charWidth), int(mjr.charHeight)
+    taken: list[tuple[int, int, int, int]] = []  # pixel boxes of the labels written
+    for (col, row), (_, text) in zip(places, texts, strict=True):
+        if not np.isfinite(col):
+            continue
+        # beside the point, to its right, or to its left where the right edge would cut it
+        w = int(sum(char_width[ord(c)] if ord(c) < len(char_width) else char_height
+                    for c in text))
+        left = col + 6 if col + 6 + w <= width - 2 else col - 6 - w
+        left = min(max(left, 2), max(width - 2 - w, 2))
+        base = min(max(row - 4, char_height + 2), height - 4)  # pixel row of the baseline
+        # not over a label already written: moved up or down by a line if need be
+        for shift in (0, -1, 1, -2, 2):
+            b = base + shift * (char_height + 1)
+            box = (left, b - char_height, left + w, b)
+            if char_height + 2 <= b <= height - 4 and not any(
+                    box[0] < o[2] and o[0] < box[2] and box[1] < o[3] and o[1] < box[3]
+                    for o in taken):
+                base = b
+                break
+        taken.append((left, base - char_height, left + w, base))
+        x, y = left / width, 1 - base / height  # mjr_text: relative, y up
+        for dx, dy in ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (1, 1), (-1, 1), (1, -1)):
+            mujoco.mjr_text(font, text, mjr, x + dx / width, y + dy / height, *halo)
+        mujoco.mjr_text(font, text, mjr, x, y, *colour)
 
 
 #: Colours (RGBA) of the joint axes ``render(..., joint_axes=True)`` draws.
@@ -351,20 +549,41 @@ def _new_geom(scene):
     return geom
 
 
-def _add_joint_axes(model, data, scene, half_length) -> None:
+def joint_axis_labels(model, data, half_length: float | None = None
+                      ) -> list[tuple[np.ndarray, str]]:
+    """The labels ``render(..., joint_axes=True)`` writes: (world point, text), one per place,
+    just beyond the end of each joint's line (:func:`joint_axis_lines`). The text is the joint
+    variable, "q1" for the first hinge or slide joint …; axes whose labels fall on one place
+    (one line: PUMA's z_4 and z_6 at q_5 = 0, the Z-X-Z gimbal's z axes at ϑ = 0) share one,
+    "q4 = q6". Language-neutral: MuJoCo's font has no Hangul."""
+    radius = _extent(model, data)[1]
+    if half_length is None:
+        half_length = 0.45 * radius
+    tags: list[tuple[np.ndarray, list[int]]] = []
+    for number, _, _, axis, _, end in joint_axis_lines(model, data, half_length):
+        where = end + 0.04 * radius * axis
+        for place, numbers in tags:
+            if np.linalg.norm(place - where) <= 1e-9 * max(radius, 1.0):
+                numbers.append(number)
+                break
+        else:
+            tags.append((where, [number]))
+    return [(where, "q" + " = q".join(map(str, numbers))) for where, numbers in tags]
+
+
+def _add_joint_axes(model, data, scene, half_length) -> list[tuple[np.ndarray, str]]:
+    """Add each joint's axis line to ``scene``; the (world point, text) of their labels."""
     import mujoco
 
     radius = _extent(model, data)[1]
     width = 0.01 * radius
     if half_length is None:
         half_length = 0.45 * radius
-    lines = joint_axis_lines(model, data, half_length)
-    tags: list[tuple[np.ndarray, list[int], np.ndarray]] = []  # label place, numbers, colour
-    for number, kind, _, axis, start, end in lines:
+    for _, kind, _, _, start, end in joint_axis_lines(model, data, half_length):
         rgba = np.array(JOINT_AXIS_RGBA[kind], dtype=np.float32)
         geom = _new_geom(scene)
         if geom is None:
-            return
+            break
         mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3),
                             np.eye(3).ravel(), rgba)
         if kind == "slide":  # a shorter, thicker sleeve: visible on a hinge's line too
@@ -373,46 +592,68 @@ def _add_joint_axes(model, data, scene, half_length) -> None:
                                  anchor - 0.7 * (anchor - start), anchor + 0.7 * (end - anchor))
         else:
             mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, width, start, end)
-        where = end + 0.04 * radius * axis
-        for place, numbers, _ in tags:  # axes on one line (PUMA's z_4, z_6) share a label
-            if np.linalg.norm(place - where) <= 1e-9 * max(radius, 1.0):
-                numbers.append(number)
-                break
-        else:
-            tags.append((where, [number], rgba))
-    for where, numbers, rgba in tags:
-        label = _new_geom(scene)
-        if label is None:
-            return
-        mujoco.mjv_initGeom(label, mujoco.mjtGeom.mjGEOM_LABEL, np.zeros(3), where,
-                            np.eye(3).ravel(), rgba)
-        label.label = (f"joint {numbers[0]}" if len(numbers) == 1
-                       else "joints " + " = ".join(map(str, numbers)))
+    return joint_axis_labels(model, data, half_length)
 
 
-def _add_site_labels(model, data, scene) -> None:
-    import mujoco
-
+def _site_labels(model, data) -> list[tuple[np.ndarray, str]]:
+    """(world point, text) of each site group's label: "B0 = B1 = B2" at the group's place."""
     groups = site_groups(model, data)
-    for g, text in zip(groups, site_group_labels(model, data), strict=True):
-        geom = _new_geom(scene)
-        if geom is None:
-            return
-        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_LABEL, np.zeros(3),
-                            data.site_xpos[g[0]].copy(), np.eye(3).ravel(),
-                            np.ones(4, dtype=np.float32))
-        geom.label = text
+    return [(data.site_xpos[g[0]].copy(), text)
+            for g, text in zip(groups, site_group_labels(model, data), strict=True)]
 
 
-def save_png(image, path) -> Path:
-    """Write an (H, W, 3) or (H, W, 4) uint8 image (as from :func:`render`) as a PNG; the path."""
+#: The picture formats :func:`save_image` writes, by file suffix (lower case).
+IMAGE_FORMATS = {".png": "PNG", ".jpg": "JPEG", ".jpeg": "JPEG"}
+#: JPEG quality of :func:`save_image` (PIL's scale, 1-95).
+JPEG_QUALITY = 92
+
+
+def _checked_image(image) -> np.ndarray:
     image = np.asarray(image)
     if image.ndim != 3 or image.shape[2] not in (3, 4) or image.dtype != np.uint8:
         raise ValueError(f"image must be an (H, W, 3) or (H, W, 4) uint8 array; got shape "
                          f"{image.shape}, dtype {image.dtype}")
+    return image
+
+
+def image_format(path) -> str:
+    """The format :func:`save_image` writes to ``path``, by its suffix: "PNG" or "JPEG";
+    ValueError naming the path, its suffix and the accepted ones otherwise."""
+    suffix = Path(path).suffix
+    try:
+        return IMAGE_FORMATS[suffix.lower()]
+    except KeyError:
+        raise ValueError(
+            f"cannot write a picture to {str(path)!r}: its suffix {suffix or '(none)'!r} is not "
+            f"one of {', '.join(IMAGE_FORMATS)} (PNG or JPEG)") from None
+
+
+def save_image(image, path) -> Path:
+    """Write an (H, W, 3) or (H, W, 4) uint8 image (as from :func:`render`) in the format of
+    ``path``'s suffix: .png a PNG, .jpg or .jpeg a JPEG (quality :data:`JPEG_QUALITY`; an alpha
+    channel is dropped); any other suffix raises ValueError (:func:`image_format`). Returns
+    the path."""
+    image = _checked_image(image)
+    fmt = image_format(path)
     from PIL import Image
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    Image.fromarray(image).save(path, format="PNG")
+    picture = Image.fromarray(image)
+    if fmt == "JPEG":
+        picture.convert("RGB").save(path, format="JPEG", quality=JPEG_QUALITY)
+    else:
+        picture.save(path, format="PNG")
     return path
+
+
+def save_png(image, path) -> Path:
+    """Write an (H, W, 3) or (H, W, 4) uint8 image (as from :func:`render`) as a PNG; the path.
+
+    The file is always a PNG, so ``path`` must end in .png (any other suffix raises
+    ValueError: a .jpg of PNG bytes is no JPEG); :func:`save_image` chooses by the suffix."""
+    image = _checked_image(image)
+    if Path(path).suffix.lower() != ".png":
+        raise ValueError(f"save_png writes PNG files: {str(path)!r} does not end in .png "
+                         f"(save_image writes .png, .jpg and .jpeg by the suffix)")
+    return save_image(image, path)

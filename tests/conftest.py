@@ -19,6 +19,22 @@ settings.register_profile(
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "lab"))
 
 
+#: Test files that run a grader as ``nobody`` (setpriv): under pytest-xdist they share one worker,
+#: so that two of them never run at once (a hostile submission's kill(-1) as nobody must only
+#: ever meet its own grader, which the sandbox protects).
+NOBODY_GROUP = {"test_isolation_modes.py", "test_gradescope_deployments.py"}
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(config, items):
+    """Under ``pytest -n N --dist loadgroup`` (``make test``): each test file is one group, run
+    whole by one worker (its module fixtures run once), except :data:`NOBODY_GROUP`, one group
+    together. Without xdist the marks change nothing."""
+    for item in items:
+        name = item.path.name
+        item.add_marker(pytest.mark.xdist_group("nobody" if name in NOBODY_GROUP else name))
+
+
 @pytest.fixture(scope="session")
 def rrr_xml_path() -> Path:
     return MODELS / "rrr.xml"

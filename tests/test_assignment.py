@@ -9,23 +9,37 @@ Oracles:
 - the lecture's formulas: tables that describe the same frames by the modified link transform's
   symmetries (z_i flipped: d_i, θ_i negated; x_i flipped: θ_i + π, then a_i, α_i negated and
   θ_{i+1} + π; any row 1, since B_0 is any frame fixed to the base);
-- each wrong table is a correct one with one mistake made by hand, and its diagnosis named.
+- each wrong table is a correct one with one mistake made by hand, and its diagnosis named (in
+  English and in Korean, with the same mistake name, frame and corrected row).
+
+The reasons are read in English (the module's fixture pins ``$LAB_LANG=en``); the Korean tests
+switch with ``lab.locale.use("ko")``.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+import re
 
 import mujoco
 import numpy as np
 import pytest
 
 from lab import robots
-from lab.assignment import Verdict, check_table, model_joints
+from lab.assignment import Verdict, check_table, grade_table, model_joints
 from lab.extract import chain_from_model
+from lab.locale import use
 
 H = math.pi / 2
+
+
+@pytest.fixture(autouse=True)
+def _english(monkeypatch):
+    """The reasons these tests read are the English ones (Korean is the default)."""
+    monkeypatch.setenv("LAB_LANG", "en")
+
+
 ROBOTS = {"scara": robots.scara, "stanford": robots.stanford_arm, "puma560": robots.puma560}
 
 
@@ -167,6 +181,73 @@ def test_each_single_mistake_is_rejected_at_its_frame_and_named(name):
             assert check_table(name, _set_row(table, r - 1, row)).ok, f"{name}, {label}"
 
 
+#: Each mistake's words in the Korean reason (the lecture's terms).
+KOREAN = {"swapped_a_d": "a와 d가 바뀌었습니다", "standard_dh": "표준 DH의 행",
+          "a_off": "값이 틀렸습니다", "a_sign": "부호가 틀렸습니다",
+          "theta_offset": "공통 법선과 다릅니다", "not_parallel": "평행하지 않고",
+          "alpha_sign": "부호가 틀렸습니다", "d_off": "어긋났습니다"}
+_NUMBER = re.compile(r"-?\d+\.\d+ m|\d+°|[α-ωa-z]_\d")
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_each_single_mistake_is_named_alike_in_korean(name):
+    """Oracle: the same hand-made mistakes as above: in Korean the verdict is the same (the
+    mistake's name, the frame, the corrected row, the errors), and the reason says it in the
+    lecture's Korean terms, with the same symbols and numbers as the English one (z_2, 0.275 m,
+    90°) and no English sentence."""
+    for label, table, mistake, _frame, words in _wrong_tables(name):
+        english = check_table(name, table)
+        with use("ko"):
+            korean = check_table(name, table)
+        assert (korean.ok, korean.frame, korean.mistake, korean.expected_row, korean.errors) == \
+            (english.ok, english.frame, english.mistake, english.expected_row, english.errors)
+        assert KOREAN[mistake] in korean.reason, f"{name}, {label}: {korean.reason}"
+        for token in _NUMBER.findall(words):
+            assert token in korean.reason, f"{name}, {label}: {token!r} not in {korean.reason}"
+        assert not re.search(r"\b(the|is|not|of|and|in|row)\b", korean.reason), korean.reason
+
+
+class _Cases:
+    """The plugin's ``cases`` fixture, recording what grade_table checks."""
+
+    def __init__(self):
+        self.records = []
+
+    def check(self, ok, **fields):
+        self.records.append((ok, fields))
+
+
+class _Student:
+    def __init__(self, table):
+        self.table = table
+
+    def call(self, func):
+        return self.table
+
+
+@pytest.mark.parametrize("lang", ["ko", "en"])
+def test_grade_table_feedback_is_in_the_language_in_use(lang):
+    """Oracle: the rule (frames B_2 … B_n, a frame passes when it and the ones before are
+    right) and the hand-made mistake (SCARA, a_1 written as d_2: B_2 is the first wrong frame):
+    the inputs, the mistake and the notes are in the language in use, and the mistake names
+    the swap."""
+    table = _swap(_extracted("scara"), 1)
+    cases = _Cases()
+    with use(lang):
+        verdict = grade_table(_Student(table), cases, "scara_dh_table", "scara")
+    assert verdict.mistake == "swapped_a_d" and verdict.frame == 2
+    assert [ok for ok, _ in cases.records] == [False, False, False]
+    first, after = cases.records[0][1], cases.records[1][1]
+    words = {"ko": ("관절 2의 축 위의 좌표계 B_2", "2행에서 a와 d가 바뀌었습니다",
+                    "처음으로 틀린 좌표계는 B_2입니다", "처음으로 틀린 좌표계 B_2보다 뒤에"),
+             "en": ("frame B_2 on joint 2's axis", "a and d swapped in row 2",
+                    "B_2 is the first wrong frame", "comes after the first wrong frame, B_2")}
+    inp, mistake, note, later = words[lang]
+    assert inp in first["input"] and mistake in first["mistake"] and note in first["note"]
+    assert first["mistake"].endswith(".") and later in after["note"]
+    assert "(0, 0, 0.325, 0)" in first["note"]        # the corrected row 2, in both languages
+
+
 def _set_row(t, i, row):
     t = np.array(t, dtype=float)
     t[i] = row
@@ -258,11 +339,28 @@ def test_verdict_is_a_frozen_dataclass():
     ([1, 2, 3, 4], ["row 1 must be 4 numbers"]),
 ])
 def test_bad_tables_raise_valueerror_naming_what_was_expected(rows, words):
-    """Oracle: the API: ValueError saying what was expected and what came."""
+    """Oracle: the API: ValueError saying what was expected and what came (in English here;
+    in Korean below)."""
     with pytest.raises(ValueError) as info:
         check_table("scara", rows)
     for word in words:
         assert word in str(info.value)
+
+
+@pytest.mark.parametrize(("rows", "words"), [
+    ([[0, 0, 0, 0]] * 3, ["행 4개", "3개"]),
+    ([[0, 0, 0]] * 4, ["1행", "숫자 4개", "3"]),
+    ([[0, 0, 0, "x"]] * 4, ["1행 4번째 값", "숫자", "'x'"]),
+    ([[0, 0, 0, math.nan]] * 4, ["유한"]),
+    (5, ["행 4개의 시퀀스", "int"]),
+])
+def test_bad_tables_say_so_in_korean(rows, words):
+    """Oracle: the API, in Korean (the default language): the same ValueError, what was
+    expected and what came, in Korean."""
+    with use("ko"), pytest.raises(ValueError) as info:
+        check_table("scara", rows)
+    for word in words:
+        assert word in str(info.value), str(info.value)
 
 
 def test_bad_joint_types_models_and_configurations_raise_valueerror():

@@ -6,6 +6,12 @@ mathematics with ``assert``), so a notebook whose check fails fails this test. T
 run by :mod:`notebook_runner` (this folder): a timeout per cell, IPC sockets in a private
 folder per kernel, polls that survive a lost ZeroMQ wake-up; the last tests pin those
 properties.
+
+Each notebook is executed once per test session (:func:`executed`); the tests after the run
+read that executed copy. They hold the notebooks to teaching, in one language (issue 11), with
+:mod:`notebook_style` (this folder) as the measure: at least three predict-then-check prompts
+and a MuJoCo render per lecture notebook, Korean for what the student reads (the Hangul share
+of the printed letters, code names aside), no glyph missing from a figure's font, one notation.
 """
 
 from __future__ import annotations
@@ -16,6 +22,7 @@ import threading
 from pathlib import Path
 
 import nbformat
+import notebook_style as style
 import pytest
 from jupyter_client.channels import AsyncZMQSocketChannel
 from nbclient.exceptions import CellTimeoutError
@@ -64,12 +71,108 @@ def test_the_exercise_notebooks_exist():
     ]
 
 
+_EXECUTED: dict[Path, object] = {}
+
+
+@pytest.fixture(scope="session")
+def executed(tmp_path_factory):
+    """``executed(path)``: the notebook at ``path`` run top to bottom in a fresh kernel
+    (matplotlib Agg, headless MuJoCo via EGL), its files written to ``LAB_OUT`` (a temporary
+    folder); run once per session, later calls return the same executed notebook."""
+    def run(path: Path):
+        if path not in _EXECUTED:
+            out = tmp_path_factory.mktemp(path.stem)
+            _EXECUTED[path] = None  # a failed run is not retried by the next test
+            _EXECUTED[path] = run_notebook(path, path.parent, {"LAB_OUT": str(out)})
+        if _EXECUTED[path] is None:
+            pytest.fail(f"{path.name} did not run (see test_notebook_runs_top_to_bottom)")
+        return _EXECUTED[path]
+    return run
+
+
 @pytest.mark.parametrize("path", NOTEBOOKS + EXERCISES, ids=_id)
-def test_notebook_runs_top_to_bottom(path, tmp_path):
-    """Executes every cell in a fresh kernel (matplotlib Agg, headless MuJoCo via EGL), its
-    files written to ``LAB_OUT`` (a temporary folder); a cell that fails or hangs fails here."""
-    nb = run_notebook(path, path.parent, {"LAB_OUT": str(tmp_path)})
-    assert not errors(nb)
+def test_notebook_runs_top_to_bottom(path, executed):
+    """Executes every cell in a fresh kernel; a cell that fails or hangs fails here."""
+    assert not errors(executed(path))
+
+
+# ------------------------------------------------------------- teaching, in one language
+
+#: Hangul letters per letter printed (stdout and plain results), code names aside
+#: (:func:`notebook_style.letter_counts`). The notebooks print Korean sentences around
+#: numbers; the English words left are proper names, which are not counted.
+HANGUL_SHARE = 0.85
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=_id)
+def test_lecture_notebook_asks_to_predict_before_it_checks(path):
+    """Oracle: the stored notebook's cells. At least three markdown cells tagged ``predict``
+    that start with "**예측해 보세요.**" and are followed by the code cell that reveals the
+    answer; a ``predict`` cell that is not so is a slip; and a ``questions`` cell
+    ("**생각해 볼 문제**") closes at least one section."""
+    nb = nbformat.read(path, as_version=4)
+    assert len(style.predict_prompts(nb)) >= 3, style.predict_prompts(nb)
+    assert not style.malformed_predict_cells(nb)
+    assert style.question_cells(nb)
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=_id)
+def test_lecture_notebook_shows_mujoco(path, executed):
+    """Oracle: the executed notebook's outputs. At least one picture marked as a MuJoCo render
+    by lab.notebook (its display metadata), so the student sees the model it checks against."""
+    assert style.render_outputs(executed(path))
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS + EXERCISES, ids=_id)
+def test_notebook_prints_korean(path, executed):
+    """Oracle: the letters of the executed notebook's printed output (stdout and plain-text
+    results, widgets' outputs included). At least HANGUL_SHARE of them are Hangul; a Latin
+    word counts unless it is a name of the notebook's code, has ``_`` or digits, has ≤ 2
+    letters or is a proper name (:data:`notebook_style.NAMES`)."""
+    share, words = style.hangul_share(executed(path))
+    assert share >= HANGUL_SHARE, f"Hangul share {share:.2f}; English words: {words[:40]}"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS + EXERCISES, ids=_id)
+def test_no_figure_is_missing_a_glyph(path, executed):
+    """Oracle: matplotlib's own warnings "Glyph N (…) missing from font(s) …" and "Font …
+    does not have a glyph for …" (mathtext), which it emits for each character it draws as a
+    box, and "findfont: …" (a font it cannot find): none in any output."""
+    assert not style.glyph_warnings(executed(path))
+
+
+@pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=_id)
+def test_markdown_keeps_one_notation_and_the_lectures_terms(path):
+    """Oracle: the stored markdown outside code and math. 좌표계, never 프레임 (the lecture's
+    term for a frame); frames and matrices written in LaTeX, not in Unicode super/subscript
+    letters."""
+    assert not style.style_slips(nbformat.read(path, as_version=4))
+
+
+def test_the_style_measures_can_fail():
+    """Oracle: hand-made cells whose answer is known: an English print has share 0, a Korean
+    one 1; a predict cell without its reveal, 프레임 and ᴵA_K in prose, a glyph warning are
+    each found."""
+    nb = new_notebook(cells=[new_code_cell("print('hello world')")])
+    nb.cells[0].outputs = [nbformat.v4.new_output("stream", name="stdout",
+                                                  text="The error is small\n")]
+    assert style.hangul_share(nb)[0] == 0.0
+    nb.cells[0].outputs[0].text = "MuJoCo 대비 오차 A_0i: 1e-16\n"
+    assert style.hangul_share(nb)[0] == 1.0
+    prompt = nbformat.v4.new_markdown_cell("**예측해 보세요.** y축은?",
+                                           metadata={"tags": ["predict"]})
+    assert style.malformed_predict_cells(new_notebook(cells=[prompt])) == [0]
+    assert len(style.predict_prompts(new_notebook(cells=[prompt, new_code_cell("1")]))) == 1
+    slips = new_notebook(cells=[nbformat.v4.new_markdown_cell("프레임 ᴵA_K, `ᴵA_K` $B_0$")])
+    assert len(style.style_slips(slips)) == 2
+    warn = new_notebook(cells=[new_code_cell("")])
+    warn.cells[0].outputs = [nbformat.v4.new_output(
+        "stream", name="stderr", text="UserWarning: Glyph 54633 (\\N{HANGUL SYLLABLE PYO}) "
+        "missing from font(s) DejaVu Sans.\n")]
+    assert style.glyph_warnings(warn)
+    warn.cells[0].outputs[0].text = ("UserWarning: Font 'default' does not have a glyph for "
+                                     "'\\u2212' [U+2212], substituting with a dummy symbol.\n")
+    assert style.glyph_warnings(warn)
 
 
 # ---------------------------------------------------------------------------- the runner

@@ -36,6 +36,7 @@ from PIL import Image
 from lab import plots, robots
 from lab.__main__ import main
 from lab.compare import compare
+from lab.locale import say, use
 from lab.rotations import (
     cardan_xyz_rates,
     euler_zxz_rates,
@@ -297,7 +298,10 @@ def test_gimbal_plot_shows_the_singular_values_and_marks_the_singular_angles():
         np.column_stack([_line(ax, f"sigma{k}")[1] for k in (1, 2, 3)]),
         gimbal_jacobian_singular_values(MODELS / "gimbal_zxz.xml", theta), rtol=0, atol=0)
     assert sigma3[0] < 1e-12 and sigma3[-1] < 1e-12 and sigma3[90] == pytest.approx(1.0)
-    assert ax.get_yscale() == "linear" and "linear y" in ax.get_title()
+    assert ax.get_yscale() == "linear" and "y축은 선형" in ax.get_title()  # Korean by default
+    with use("en"):
+        ax = plots.plot_gimbal_singular_values(None, "zxz", n=31).axes[0]
+    assert "linear y" in ax.get_title()
     assert _marks(ax) == [0.0, math.pi]
     with pytest.raises(ValueError, match="which must be 'zxz'"):
         plots.plot_gimbal_singular_values(None, "zyz")
@@ -461,7 +465,7 @@ def test_dh_figure_draws_every_label_it_promises_and_no_zero_parameter(case):
     frames = {g: t.get_text() for g, t in texts.items() if g.startswith(("frame:", "frames:"))}
     assert frames == _expected_frame_groups(chain, q)
     for i in range(1, chain.n + 1):
-        assert texts[f"label:joint_axis_{i}"].get_text() == f"$z_{{{i}}}$ (joint {i})"
+        assert texts[f"label:joint_axis_{i}"].get_text() == f"$z_{{{i}}}$ (관절 {i})"
     assert "dh_table" in texts  # every value, zeros too, in the table
     small = [t.get_text() for t in fig.findobj(Text)
              if t.get_visible() and t.get_text().strip() and t.get_fontsize() < 12]
@@ -542,7 +546,8 @@ def test_a_standard_chain_is_drawn_in_its_modified_form():
     q = np.array([0.3, -0.5, 0.1, 0.4])
     fig = plots.plot_dh_parameters(scara, q)
     ax = fig.axes[0]
-    assert "converted from a standard table" in ax.get_title()
+    assert say("plots.dh_converted").strip() in ax.get_title()
+    assert say("plots.dh_converted", lang="en") == " (converted from a standard table)"
     modified = scara.to_modified()
     F = modified.frames(q)
     expected, _ = _expected_labels(modified, q)
@@ -570,3 +575,141 @@ def test_cli_plots_writes_the_dh_parameter_figures(written):
         with Image.open(out / f"{name}.png") as im:
             rgb = np.asarray(im.convert("RGB"), dtype=float)
         assert rgb.std() > 10 and rgb.shape[1] >= 1200
+
+
+# ------------------------------------------------------------------ Hangul in the figures
+
+
+#: matplotlib's two ways of saying a glyph is missing: the text's warning "Glyph 44033 (…)
+#: missing from font(s) DejaVu Sans." and mathtext's logged "Font 'default' does not have a
+#: glyph for '\u2212' …".
+MISSING = re.compile(r"missing from font|does not have a glyph|Glyph \d+")
+
+
+def _draw_warnings(fig) -> list[str]:
+    """matplotlib's warnings and log messages (WARNING or worse) while ``fig`` is drawn into a
+    PNG."""
+    import logging
+    import warnings
+
+    records: list[str] = []
+
+    class _Keep(logging.Handler):
+        def emit(self, record):
+            records.append(record.getMessage())
+
+    handler = _Keep(logging.WARNING)
+    logger = logging.getLogger("matplotlib")
+    logger.addHandler(handler)
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            fig.savefig(io.BytesIO(), format="png")
+    finally:
+        logger.removeHandler(handler)
+    return [str(w.message) for w in caught] + records
+
+
+def _missing(messages) -> list[str]:
+    return [m for m in messages if MISSING.search(m)]
+
+
+def _mixed_figure():
+    """Plain Hangul with ϑ and −, Hangul with mathtext, pure mathtext, log ticks 10⁻³ … 10²."""
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.semilogy([-1, 0, 1], [1e-3, 2e-2, 3e2], label=r"오일러 Z-X-Z: $|\sin\vartheta|$")
+    ax.set_title("짐벌 잠금: ϑ → 0, ψ와 φ의 축이 일치, −1")
+    ax.set_xlabel(r"$\vartheta$ (rad), $\dot\psi = -\omega_y$, ϑ − ψ")
+    ax.set_ylabel(r"변화율 $|\dot\psi|$ (rad/s)")
+    ax.legend()
+    return fig
+
+
+def test_use_korean_font_draws_hangul_greek_math_and_minus_without_a_missing_glyph():
+    """Oracle: matplotlib's own missing-glyph messages while drawing (the text's warning, the
+    mathtext logger's): none after use_korean_font() for a figure with Hangul, Greek ϑ ψ φ ω,
+    minus signs, mathtext and log-axis ticks 10⁻¹ (\\mathdefault), plain and mixed; the same
+    figure with matplotlib's default font alone misses the Hangul (so the check can fail)."""
+    from matplotlib import font_manager
+
+    saved = {k: matplotlib.rcParams[k] for k in ("font.family", "figure.hooks")}
+    try:
+        matplotlib.rcParams["font.family"] = ["DejaVu Sans"]
+        without = _draw_warnings(_mixed_figure())
+        assert _missing(without), without
+        path = plots.use_korean_font()
+        assert plots.use_korean_font() == path  # idempotent
+        assert matplotlib.rcParams["font.family"] == ["NanumGothic", "DejaVu Sans"]
+        assert matplotlib.rcParams["figure.hooks"].count(plots.FIGURE_HOOK) == 1
+        assert sum(f.name == "NanumGothic" and f.weight == 400
+                   for f in font_manager.fontManager.ttflist) == 1
+        found = font_manager.findfont(font_manager.FontProperties(family="NanumGothic"),
+                                      fallback_to_default=False)
+        assert Path(found).name == "NanumGothic.ttf"
+        fig = _mixed_figure()
+        warned = _draw_warnings(fig)
+        assert not _missing(warned), warned
+        # each text got the family it needs: Hangul ones NanumGothic first, others DejaVu first
+        ax = fig.axes[0]
+        assert list(ax.title.get_fontfamily()) == plots.KOREAN_FAMILY
+        assert list(ax.xaxis.label.get_fontfamily()) == plots.LATIN_FAMILY
+        assert list(ax.get_yticklabels()[0].get_fontfamily()) == plots.LATIN_FAMILY
+    finally:
+        matplotlib.rcParams.update(saved)
+
+
+def test_the_font_is_found_without_importing_koreanize_matplotlib():
+    """Oracle: importlib.metadata's file list of the distribution, and sys.modules of a fresh
+    interpreter (importing that package needs distutils, gone in Python 3.12)."""
+    import importlib.metadata
+    import subprocess
+    import sys
+
+    path = plots.korean_font_path()
+    files = {Path(f.locate()).resolve() for f in importlib.metadata.files("koreanize-matplotlib")}
+    assert path.resolve() in files and path.name == "NanumGothic.ttf"
+    code = ("import sys; from lab import plots; plots.use_korean_font(); "
+            "print('koreanize_matplotlib' in sys.modules)")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=120, cwd=Path(__file__).parent)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "False"
+
+
+def test_a_missing_font_is_a_clear_error(monkeypatch):
+    import importlib.metadata
+    import importlib.util
+
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None)
+
+    def no_dist(name):
+        raise importlib.metadata.PackageNotFoundError(name)
+
+    monkeypatch.setattr(importlib.metadata, "files", no_dist)
+    with pytest.raises(RuntimeError, match=r"NanumGothic is missing.*pip install "
+                                           r"koreanize-matplotlib"):
+        plots.korean_font_path()
+
+
+def test_the_notebooks_figures_are_korean_and_miss_no_glyph():
+    """Oracle: matplotlib's missing-glyph warning while drawing each figure the notebooks use
+    (grep notebooks/*.ipynb: plot_chain, plot_euler_rates, plot_cardan_rates,
+    plot_gimbal_singular_values, plot_dh_parameters, plot_workspace, plot_frame_errors), in
+    the default language (Korean: Hangul in the title) and in English (none), also on an
+    ``ax`` made before the plotting call, with matplotlib's default font."""
+    hangul = re.compile("[\uac00-\ud7af]")
+    rrr = robots.rrr()
+    figures = dict(_small_figures())
+    figures["dh"] = plots.plot_dh_parameters(rrr, robots.RRR_Q)
+    for name, fig in figures.items():
+        titles = " ".join(ax.get_title() for ax in fig.axes)
+        assert hangul.search(titles), (name, titles)
+        warned = _draw_warnings(fig)
+        assert not warned, (name, warned)  # no missing glyph, nor any other complaint
+    _, ax = plt.subplots()  # made with the default font, before the call
+    fig = plots.plot_euler_rates(ax=ax)
+    assert not _draw_warnings(fig)
+    with use("en"):
+        english = plots.plot_euler_rates()
+    assert not hangul.search(english.axes[0].get_title())
+    assert "Euler rates" in english.axes[0].get_title()

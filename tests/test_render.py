@@ -350,3 +350,190 @@ def test_a_slide_joint_axis_is_drawn_in_magenta():
     magenta = (axes[..., 0] > 120) & (axes[..., 2] > 120) & (axes[..., 1] < 80)
     assert (magenta & changed).sum() > 20
     assert JOINT_AXIS_RGBA["slide"] != JOINT_AXIS_RGBA["hinge"]
+
+
+# ------------------------------------------------- backgrounds, label colours, all the models
+
+SMALL = {"width": 160, "height": 120}
+
+
+def test_light_background_whitens_only_the_empty_sky(camera):
+    """Oracle: MuJoCo's dark render of the same scene (compositing: the model drawn over a
+    white backdrop instead of the black sky). The sky, black there, is white; nothing gets
+    darker; besides the sky only the model's antialiased edge pixels change (they blend with
+    white instead of black); the sky is a good part of the picture."""
+    dark = render(RRR, q=robots.RRR_Q, camera=camera, frames=False, **SMALL).astype(int)
+    light = render(RRR, q=robots.RRR_Q, camera=camera, frames=False, background="light",
+                   **SMALL).astype(int)
+    sky = np.all(dark == 0, axis=-1)
+    assert 0.3 < sky.mean() < 0.9
+    assert np.all(light[0] == 255)  # the top row is sky
+    assert np.all(light[sky] == 255, axis=-1).mean() > 0.99
+    assert np.all(light >= dark)
+    changed = np.any(dark != light, axis=-1)
+    assert (changed & ~sky).mean() < 0.03
+
+
+def _label_pixels(background, camera):
+    plain = render(RRR, q=robots.RRR_Q, camera=camera, frames=False, background=background,
+                   **SMALL)
+    labelled = render(RRR, q=robots.RRR_Q, camera=camera, frames=False, labels=True,
+                      background=background, **SMALL)
+    return labelled[np.any(plain != labelled, axis=-1)].astype(int)
+
+
+def test_labels_are_near_black_on_light_and_white_on_dark(camera):
+    """Oracle: the same render without labels; the changed pixels are the text and its halo:
+    on light many are near-black (the text) and none dark-grey-on-white is needed; on dark many
+    are near-white."""
+    on_light = _label_pixels("light", camera)
+    on_dark = _label_pixels("dark", camera)
+    assert len(on_light) > 50 and len(on_dark) > 50
+    assert (on_light.max(axis=1) < 70).sum() > 30  # LABEL_RGB["light"] ≈ (13, 13, 31)
+    assert (on_dark.min(axis=1) > 200).sum() > 30
+
+
+@pytest.mark.parametrize("name", robots.model_names())
+def test_every_distinct_frame_has_one_label_and_coinciding_ones_share_it(name):
+    """Oracle: MuJoCo's site positions at qpos0 and at a second configuration. Each site is
+    named in exactly one label; two sites share a label exactly when MuJoCo puts them at one
+    point (1e-9 m); the label is written at that point."""
+    from lab.render import _site_labels
+
+    m, _ = _mujoco_data(robots.model_file(name), 0.0)
+    for q in (m.qpos0, m.qpos0 + 0.3):
+        _, d = _mujoco_data(robots.model_file(name), q)
+        texts = _site_labels(m, d)
+        names = [[n for n in text.split(" = ")] for _, text in texts]
+        flat = [n for group in names for n in group]
+        assert sorted(flat) == sorted(d.site(k).name for k in range(m.nsite))
+        for (where, _), group in zip(texts, names, strict=True):
+            for n in group:
+                assert np.linalg.norm(d.site(n).xpos - where) <= 1e-9
+        for a, ga in enumerate(names):
+            for gb in names[a + 1:]:
+                assert np.linalg.norm(d.site(ga[0]).xpos - d.site(gb[0]).xpos) > 1e-9
+
+
+def test_joint_axis_labels_are_the_joint_variables():
+    """Oracle: the lecture's notation q_i for joint i, and geometry: the RRR's three axes are
+    apart; the Z-X-Z gimbal at ϑ = 0 has its first and third axes on one line (gimbal lock),
+    the PUMA at q = 0 its z_4 and z_6."""
+    from lab.render import joint_axis_labels
+
+    def texts(name, q):
+        m, d = _mujoco_data(robots.model_file(name), q)
+        return [t for _, t in joint_axis_labels(m, d)]
+
+    assert texts("rrr", robots.RRR_Q) == ["q1", "q2", "q3"]
+    assert texts("gimbal_zxz", [0.3, 0.0, -0.2]) == ["q1 = q3", "q2"]
+    assert texts("gimbal_zxz", [0.3, 0.4, -0.2]) == ["q1", "q2", "q3"]
+    assert "q4 = q6" in texts("puma560", np.zeros(6))
+
+
+def test_render_sequence_is_render_of_each_row(camera):
+    """Oracle: render() of each configuration alone, pixel for pixel."""
+    from lab.render import render_sequence
+
+    qs = np.array([robots.RRR_Q, [0.0, 0.0, 0.0], [1.0, -0.3, 0.5]])
+    many = render_sequence(RRR, qs, camera=camera, labels=True, background="light", **SMALL)
+    assert len(many) == 3
+    for q, image in zip(qs, many, strict=True):
+        assert np.array_equal(image, render(RRR, q=q, camera=camera, labels=True,
+                                            background="light", **SMALL))
+    with pytest.raises(ValueError, match=r"qs must have shape \(n, 3\)"):
+        render_sequence(RRR, np.zeros(3))
+
+
+def test_covering_camera_sees_every_configuration():
+    """Oracle: lab.render.project (MuJoCo's own camera, checked above against mjv_select):
+    every site of every configuration lies inside the picture."""
+    import mujoco
+
+    from lab.render import covering_camera, project
+
+    qs = np.array([[q1, -0.8, 1.2] for q1 in np.linspace(-math.pi, math.pi, 7)])
+    cam = covering_camera(RRR, qs)
+    m, _ = _mujoco_data(RRR, qs[0])
+    for q in qs:
+        _, d = _mujoco_data(RRR, q)
+        scene = mujoco.MjvScene(m, maxgeom=1000)
+        mujoco.mjv_updateScene(m, d, mujoco.MjvOption(), None, cam,
+                               mujoco.mjtCatBit.mjCAT_ALL, scene)
+        px = project(scene, d.site_xpos, 160, 120)
+        assert np.all((px[:, 0] > 0) & (px[:, 0] < 160) & (px[:, 1] > 0) & (px[:, 1] < 120))
+
+
+def test_bad_background_is_a_value_error():
+    with pytest.raises(ValueError, match="background must be one of 'dark', 'light'; got 'white'"):
+        render(RRR, background="white")
+
+
+# ------------------------------------------------------------------------ writing pictures
+
+
+def test_save_image_chooses_the_format_by_the_suffix(tmp_path, rrr_image):
+    """Oracle: PIL reads each file back: its format, its size, its pixels (exactly for PNG,
+    within JPEG's loss, mean |difference| < 4 of 255, for JPEG)."""
+    from lab.render import save_image
+
+    for name, fmt in (("a.png", "PNG"), ("b.jpg", "JPEG"), ("c.JPEG", "JPEG")):
+        path = save_image(rrr_image, tmp_path / name)
+        with Image.open(path) as im:
+            assert im.format == fmt and im.size == (640, 480)
+            back = np.asarray(im.convert("RGB"))
+        if fmt == "PNG":
+            assert np.array_equal(back, rrr_image)
+        else:
+            assert _diff(back, rrr_image) < 4.0
+    for bad in ("d.gif", "e.svg", "noext"):
+        with pytest.raises(ValueError) as info:
+            save_image(rrr_image, tmp_path / bad)
+        message = str(info.value)
+        assert bad in message and ".png, .jpg, .jpeg" in message
+        assert not (tmp_path / bad).exists()
+
+
+def test_save_png_writes_only_pngs(tmp_path, rrr_image):
+    path = save_png(rrr_image, tmp_path / "a.png")
+    with Image.open(path) as im:
+        assert im.format == "PNG"
+    with pytest.raises(ValueError, match=r"save_png writes PNG files: .* does not end in \.png"):
+        save_png(rrr_image, tmp_path / "a.jpg")
+
+
+def test_cli_render_out_jpg_is_a_real_jpeg_and_gif_is_refused(tmp_path, capsys):
+    """Oracle: PIL's format detection (from the bytes, not the name)."""
+    out = tmp_path / "x.jpg"
+    assert main(["render", "--out", str(out), "--width", "160", "--height", "120"]) == 0
+    assert capsys.readouterr().out.strip() == str(out)
+    with Image.open(out) as im:
+        assert im.format == "JPEG" and im.size == (160, 120)
+    gif = tmp_path / "x.gif"
+    assert main(["render", "--out", str(gif)]) == 2
+    err = capsys.readouterr().err
+    assert "error: --out:" in err and "'.gif'" in err and ".png, .jpg, .jpeg" in err
+    assert not gif.exists()
+
+
+def test_cli_render_background_light(tmp_path, capsys):
+    """Oracle: PIL reads the PNG back; the top row (sky) is white on light, black on dark."""
+    rows = {}
+    for bg in ("light", "dark"):
+        out = tmp_path / f"{bg}.png"
+        assert main(["render", "--background", bg, "--labels", "--out", str(out),
+                     "--width", "160", "--height", "120"]) == 0
+        with Image.open(out) as im:
+            rows[bg] = np.asarray(im.convert("RGB"))[0]
+    assert np.all(rows["light"] == 255) and np.all(rows["dark"] == 0)
+    with pytest.raises(SystemExit) as info:
+        main(["render", "--background", "grey"])
+    assert info.value.code == 2
+    assert "invalid choice: 'grey'" in capsys.readouterr().err
+
+
+def test_cli_render_help_names_the_formats_and_backgrounds(capsys):
+    with pytest.raises(SystemExit):
+        main(["render", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "JPEG" in text and "--background {dark,light}" in text and "q1, q2" in text

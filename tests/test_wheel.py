@@ -33,7 +33,7 @@ pytestmark = pytest.mark.timeout(900)  # the first test also pays for the build 
 
 ROOT = Path(__file__).resolve().parents[1]
 #: What the wheel is built from (everything else of the checkout stays out of the build).
-BUILD_INPUTS = ("pyproject.toml", "README.md", "lab", "models")
+BUILD_INPUTS = ("pyproject.toml", "README.md", "LICENSE", "lab", "models")
 #: The dev extra's packages that must not be in the student's venv.
 DEV_ONLY = ("nbformat", "nbclient", "ipykernel", "hypothesis", "ruff", "pytest-timeout")
 #: The modules that need the instructor extra (nbformat), and nothing else does.
@@ -42,7 +42,8 @@ INSTRUCTOR_ONLY = {"lab.grading.release": "nbformat"}
 NOTEBOOKS = ("02_euler_singularity.ipynb", "05_rrr_case_study.ipynb")
 CELL_TIMEOUT = 120  # seconds per notebook cell
 COMMAND_TIMEOUT = 300  # seconds per command
-TOTAL = re.compile(r"^Total: (\d+)/(\d+)", re.MULTILINE)
+#: The report's last line, in English ("Total: 10/10") or Korean, the default ("총점: 10/10").
+TOTAL = re.compile(r"^(?:Total|총점): (\d+)/(\d+)", re.MULTILINE)
 
 
 def _run(cmd, cwd, env, timeout=COMMAND_TIMEOUT) -> subprocess.CompletedProcess:
@@ -73,6 +74,7 @@ class Installed:
                if not k.startswith(("PYTHON", "VIRTUAL_ENV", "PYTEST_", "LAB_", "MUJOCO_"))}
         env["PATH"] = os.pathsep.join([str(self.venv / "bin"), env.get("PATH", os.defpath)])
         env.update(MPLBACKEND="Agg", MUJOCO_GL="egl", PYTHONNOUSERSITE="1")
+        env.pop("LAB_LANG", None)  # the student's default language: Korean
         self.env = env
 
     def run(self, *args, cwd: Path, timeout=COMMAND_TIMEOUT) -> subprocess.CompletedProcess:
@@ -151,6 +153,8 @@ def test_the_wheel_holds_every_module_and_model(installed):
         names = set(zf.namelist())
     files = {n for n in names if ".dist-info/" not in n}
     assert files == expected
+    licenses = [n for n in names if n.endswith(".dist-info/licenses/LICENSE")]
+    assert licenses, "the wheel carries no LICENSE"
     print(f"wheel {installed.wheel.name}: {len(files)} files; seconds: "
           + ", ".join(f"{k} {v:.1f}" for k, v in installed.seconds.items()))
 
@@ -158,7 +162,8 @@ def test_the_wheel_holds_every_module_and_model(installed):
 def test_the_wheel_declares_its_runtime_and_instructor_dependencies(installed):
     """Oracle: the wheel's METADATA (what pip resolves) against what the code imports: the
     student's commands need numpy, MuJoCo, matplotlib, Pillow and pytest (``grade`` runs the
-    checks with it) unconditionally; nbformat (``release``) only with the ``instructor``
+    checks with it) and the Hangul font's package (koreanize-matplotlib) unconditionally;
+    nbformat (``release``) only with the ``instructor``
     extra; ``kinlab`` is ``lab.__main__:main``."""
     with zipfile.ZipFile(installed.wheel) as zf:
         meta = next(n for n in zf.namelist() if n.endswith(".dist-info/METADATA"))
@@ -169,7 +174,7 @@ def test_the_wheel_declares_its_runtime_and_instructor_dependencies(installed):
                 if line.startswith("Requires-Dist:")]
     plain = {re.match(r"[A-Za-z0-9_.\-]+", r).group(0).lower() for r in requires
              if "extra ==" not in r}
-    assert {"numpy", "mujoco", "matplotlib", "pillow", "pytest"} <= plain
+    assert {"numpy", "mujoco", "matplotlib", "pillow", "pytest", "koreanize-matplotlib"} <= plain
     assert "nbformat" not in plain
     assert any(r.startswith("nbformat") and 'extra == "instructor"' in r for r in requires)
     assert "Provides-Extra: instructor" in text
@@ -303,6 +308,7 @@ def test_grade_a_solved_exercise_gets_full_marks(installed, empty):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     got, full = _total(proc.stdout)
     assert got == full > 0
+    assert "총점: " in proc.stdout and "Total: " not in proc.stdout  # Korean, the default
 
 
 def test_grade_a_released_exercise_gets_zero(installed, empty, tmp_path):
@@ -321,9 +327,10 @@ def test_grade_a_released_exercise_gets_zero(installed, empty, tmp_path):
 
 
 def _probe_verdict(proc: subprocess.CompletedProcess) -> bool:
-    line = next((x for x in proc.stdout.splitlines() if x.startswith("Sandbox: ")), None)
+    line = next((x for x in proc.stdout.splitlines() if x.startswith(("Sandbox: ", "샌드박스: "))),
+                None)
     assert line is not None and proc.returncode in (0, 1), proc.stdout + proc.stderr
-    return proc.returncode == 0 and line.startswith("Sandbox: isolated")
+    return proc.returncode == 0 and line.startswith(("Sandbox: isolated", "샌드박스: 격리됨"))
 
 
 def test_the_installed_grader_is_as_isolated_as_the_checkout(installed, empty, tmp_path):

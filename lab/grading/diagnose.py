@@ -12,6 +12,8 @@ student can act on for the first (simplest) one that reproduces ``got``:
 - the standard (Spong) DH matrix where the modified (lecture) one is asked, a and d swapped, the
   sign of α (or θ) flipped;
 - the RRR's tool offset missing, link transforms not chained, the product in the reverse order;
+- the Cardan angles read off with the Z-X-Z formulas, Cardan rates for ω in the inertial frame,
+  in the reverse order;
 - and, when no model fits, generic findings: the wrong shape, a non-orthonormal rotation
   (RᵀR ≠ I), a wrong bottom row of a homogeneous transform.
 
@@ -22,8 +24,13 @@ in order of the number of mistakes they combine (at most two), so the simplest e
 known mistake fits".
 
 ``expected`` is the value the check compares with: the correct result, except for
-``euler_zxz_from_matrix``, where it is the matrix R that the student's angles must reproduce,
-and ``is_rotation_matrix``, where it is the correct truth value.
+``euler_zxz_from_matrix`` and ``cardan_xyz_from_matrix``, where it is the matrix R that the
+student's angles must reproduce, and ``is_rotation_matrix``, where it is the correct truth value.
+
+Language: every sentence comes from :mod:`lab.locale` (area ``diagnose``: ``lab/locale/ko/
+diagnose.py``, ``lab/locale/en/diagnose.py``), in the language in use when ``diagnose`` is
+called (Korean unless ``LAB_LANG=en`` or ``lab.locale.use("en")``). A finding is one clause
+(``diagnose.one``) or two (``diagnose.two``), each a whole clause of its language.
 """
 
 from __future__ import annotations
@@ -35,10 +42,14 @@ from functools import cache
 import numpy as np
 
 from lab.dh import Chain, DHRow, modified_dh_transform, standard_dh_transform
+from lab.locale import current
+from lab.locale import say as _say
 from lab.robots import rrr
 from lab.rotations import (
     euler_zxz_rate_matrix,
+    matrix_from_cardan_xyz,
     matrix_from_euler_zxz,
+    omega_from_cardan_xyz_rates,
     omega_from_euler_zxz_rates,
     rot_x,
     rot_y,
@@ -53,22 +64,32 @@ __all__ = ["MATCH_TOL", "diagnose"]
 MATCH_TOL = 1e-5
 
 _ELEMENTARY = {"X": rot_x, "Y": rot_y, "Z": rot_z}
-#: The lecture's active matrices, as the feedback quotes them.
-_ACTIVE = {
-    "X": "A_x(α) has −sin α in row 2, column 3",
-    "Y": "A_y(β) has +sin β in row 1, column 3 and −sin β in row 3, column 1",
-    "Z": "A_z(γ) has −sin γ in row 1, column 2",
-}
 # Most often confused first: the sequence a failed case names is the first that fits.
 _SEQUENCES = ("ZXZ", "ZYZ", "XYZ", "ZYX", "XZX", "XYX", "YXY", "YZY", "XZY", "YXZ", "YZX", "ZXY")
 
-# How a unit mistake maps the angle arguments, and what it says.
+
+def say(key: str, /, **fields) -> str:
+    """:func:`lab.locale.say`, the template always formatted (a doubled brace is one brace,
+    with fields or without)."""
+    return _say(key, **fields) if fields else _say(key).format()
+
+
+def _cap(text: str) -> str:
+    """``text`` as the start of a sentence: capitalised in English, as it is in Korean."""
+    return text[:1].upper() + text[1:] if current() == "en" else text
+
+
+def _active(axis: str) -> str:
+    """The lecture's active matrix about ``axis``, as the feedback quotes it."""
+    return say({"X": "diagnose.active.x", "Y": "diagnose.active.y",
+                "Z": "diagnose.active.z"}[axis])
+
+
+# How a unit mistake maps the angle arguments, and the key of what it says.
 _UNITS = (
     (None, None),
-    (np.radians, "you treated the angles as degrees (np.radians / math.radians applied to them): "
-                 "they are already in radians"),
-    (np.degrees, "you fed degrees to cos/sin (the angles converted with np.degrees): np.cos and "
-                 "math.cos take radians, and the inputs are radians"),
+    (np.radians, "diagnose.unit.radians"),
+    (np.degrees, "diagnose.unit.degrees"),
 )
 
 
@@ -86,10 +107,9 @@ def diagnose(func: str, args: tuple, got, expected) -> str | None:
         got = np.asarray(got, dtype=float)
         expected = np.asarray(expected, dtype=float)
     except (TypeError, ValueError):
-        return "Your function returned something that is not an array of numbers."
+        return say("diagnose.not_numbers")
     if not np.all(np.isfinite(got)):
-        return ("Your result contains NaN or inf: look for a division by zero, or arccos/arcsin "
-                "of a value just outside [−1, 1] (clip it).")
+        return say("diagnose.not_finite")
     handler = _HANDLERS.get(func)
     try:
         message = handler(tuple(args), got, expected) if handler is not None else None
@@ -130,9 +150,10 @@ def _first_match(got: np.ndarray, expected: np.ndarray,
 
 
 def _sentence(parts: list[str]) -> str:
+    """One finding (a clause) or two as a sentence of the language in use."""
     if len(parts) == 1:
-        return parts[0][0].upper() + parts[0][1:] + "."
-    return "Two mistakes: " + "; and ".join(parts) + "."
+        return say("diagnose.one", part=_cap(parts[0]))
+    return say("diagnose.two", first=parts[0], second="; ".join(parts[1:]))
 
 
 def _combinations(options: list[list[tuple[int, str | None, object]]], max_cost: int = 2):
@@ -160,9 +181,11 @@ def _combinations(options: list[list[tuple[int, str | None, object]]], max_cost:
         yield cost, [m for _, m, _ in choice if m], [v for _, _, v in choice]
 
 
-def _unit_options(angle_text: str = "the angles") -> list[tuple[int, str | None, object]]:
+def _unit_options(angles_key: str = "diagnose.angles.all") -> list[tuple[int, str | None, object]]:
+    """The unit mistakes of ``angles_key``'s angles (a ``diagnose.angles.*`` phrase)."""
+    angles = say(angles_key)
     return [(0, None, None)] + [
-        (1, message.replace("the angles", angle_text), conv) for conv, message in _UNITS[1:]
+        (1, say(key, angles=angles), conv) for conv, key in _UNITS[1:]
     ]
 
 
@@ -194,41 +217,36 @@ def _rotation_candidates(axes: str, angles: tuple[float, ...], names: tuple[str,
         if s == axes:
             continue
         if single:
-            text = (f"you rotated about {s.lower()} instead of {axes.lower()}: "
-                    f"{_ACTIVE[axes]}")
+            text = say("diagnose.rot.axis", wrong=s.lower(), right=axes.lower(),
+                       active=_active(axes))
         else:
-            text = (f"you used the {_dashed(s)} sequence ({_axes_text(s, names)}) instead of the "
-                    f"lecture's {_dashed(axes)} sequence, ᴵA_K = {right}")
+            text = say("diagnose.rot.sequence", seq=_dashed(s), seq_product=_axes_text(s, names),
+                       right_seq=_dashed(axes), right=right)
         seq_options.append((1, text, s))
     order_options = [(0, None, False)]
     if not single:
-        order_options.append((1, f"you multiplied the rotations in the reverse order "
-                                  f"({_axes_text(axes[::-1], names[::-1])}); rotations about "
-                                  f"the moving axes multiply left to right in the order they "
-                                  f"are applied: ᴵA_K = {right}", True))
+        order_options.append((1, say("diagnose.rot.reverse",
+                                     reversed=_axes_text(axes[::-1], names[::-1]), right=right),
+                              True))
     n = len(axes)
     # Transposed (passive) or degree-taking elementary matrices, all of them or those about one
     # axis (a slip in the student's rot_y shows up in every product that uses it).
     passive_options = [(0, None, "")]
     unit_options = [(0, None, (None, ""))]
+    every = [(1, message, (conv, "XYZ")) for _, message, conv in _unit_options()[1:]]
     if single:
-        unit_options += [(1, message, (conv, "XYZ")) for conv, message in _UNITS[1:]]
+        unit_options += every
     else:
-        passive_options.append((1, "your elementary matrices are the transposed (passive) ones: "
-                                   "build the product from the lecture's active A_x, A_y, A_z "
-                                   "(" + _ACTIVE["Z"] + ")", "XYZ"))
+        passive_options.append((1, say("diagnose.rot.passive_all", active=_active("Z")), "XYZ"))
         for axis in sorted(set(axes)) + sorted(set("XYZ") - set(axes)):
-            passive_options.append((1, f"A_{axis.lower()} is transposed in your product "
-                                       f"(passive instead of active, check your rot_"
-                                       f"{axis.lower()}): {_ACTIVE[axis]}", axis))
-        unit_options += [(1, message, (conv, "XYZ")) for conv, message in _UNITS[1:]]
+            passive_options.append((1, say("diagnose.rot.passive_one", axis=axis.lower(),
+                                           active=_active(axis)), axis))
+        unit_options += every
         for axis in sorted(set(axes)):
             a = axis.lower()
             unit_options += [
-                (1, f"your A_{a} treats its angle as degrees (np.radians applied; check your "
-                    f"rot_{a}): the angles are already in radians", (np.radians, axis)),
-                (1, f"your A_{a} feeds degrees to cos/sin (np.degrees applied; check your "
-                    f"rot_{a}): the angles are radians", (np.degrees, axis)),
+                (1, say("diagnose.rot.radians_one", axis=a), (np.radians, axis)),
+                (1, say("diagnose.rot.degrees_one", axis=a), (np.degrees, axis)),
             ]
     transpose_options = [(0, None, False), (1, transpose_message, True)]
 
@@ -262,8 +280,7 @@ def _rotation_candidates(axes: str, angles: tuple[float, ...], names: tuple[str,
 
 
 def _transpose_single(axis: str) -> str:
-    return (f"your matrix is the transpose of the expected one: active vs passive — the "
-            f"lecture's {_ACTIVE[axis]}")
+    return say("diagnose.rot.transpose", active=_active(axis))
 
 
 def _rot(axis: str):
@@ -275,23 +292,16 @@ def _rot(axis: str):
     return handler
 
 
-_TRANSPOSE_EULER = ("your matrix is the transpose of ᴵA_K: it is ᴷA_I, the matrix the lecture "
-                    "prints (notebooks/errata.md#e3); return ᴵA_K = A_z(ψ) A_x(ϑ) A_z(φ), "
-                    "whose columns are K's axes in I")
-_TRANSPOSE_CARDAN = ("your matrix is the transpose of ᴵA_K: it is ᴷA_I, the lecture's passive "
-                     "form (notebooks/errata.md#e5); return ᴵA_K = A_x(α) A_y(β) A_z(γ)")
-
-
 def _euler_matrix(args, got, expected):
     angles = tuple(float(a) for a in args)
     return _first_match(got, expected, _rotation_candidates(
-        "ZXZ", angles, ("ψ", "ϑ", "φ"), _TRANSPOSE_EULER))
+        "ZXZ", angles, ("ψ", "ϑ", "φ"), say("diagnose.euler.transpose")))
 
 
 def _cardan_matrix(args, got, expected):
     angles = tuple(float(a) for a in args)
     return _first_match(got, expected, _rotation_candidates(
-        "XYZ", angles, ("α", "β", "γ"), _TRANSPOSE_CARDAN))
+        "XYZ", angles, ("α", "β", "γ"), say("diagnose.cardan.transpose")))
 
 
 def _product(axes: str, angles) -> np.ndarray:
@@ -301,45 +311,78 @@ def _product(axes: str, angles) -> np.ndarray:
     return M
 
 
-def _euler_from_matrix(args, got, expected):
-    """``got`` are the student's angles, ``expected`` the matrix R they must reproduce."""
-    R = expected
+def _from_matrix(got, R, *, axes: str, names: tuple[str, str, str], transposed: str,
+                 reversed_: str, in_range: Callable[[float], bool],
+                 range_message: Callable[[float], str], specific: list,
+                 singular: Callable[[], str | None]) -> str | None:
+    """Mistake models of an angles-from-matrix function: ``got`` are the student's angles, ``R``
+    the matrix that they must reproduce as ``axes``'s product (the lecture's sequence)."""
     if got.shape != (3,):
-        return f"return the three angles (ψ, ϑ, φ), shape (3,); you returned shape {got.shape}"
-    psi, theta, phi = (float(v) for v in got)
-    if _close(matrix_from_euler_zxz(psi, theta, phi), R):
-        if not (-MATCH_TOL <= theta <= math.pi + MATCH_TOL):
-            return (f"Your angles reproduce R, but ϑ = {theta:.6g} is outside [0, π]: take the "
-                    "root with sin ϑ ≥ 0, ϑ = atan2(√(R13² + R23²), R33), and ψ, φ from it.")
-        return None
+        return say("diagnose.from_matrix.shape", names=f"({', '.join(names)})", shape=got.shape)
+    if _close(_product(axes, got), R):
+        return None if in_range(float(got[1])) else range_message(float(got[1]))
+    right = _axes_text(axes, names)
     checks = [
-        ("your angles reproduce Rᵀ, not R: you read them off the transpose (ᴷA_I, the matrix "
-         "the lecture prints, notebooks/errata.md#e3); read them off ᴵA_K = A_z(ψ) A_x(ϑ) "
-         "A_z(φ), whose third column is (sψ sϑ, −cψ sϑ, cϑ)", lambda: _product("ZXZ", got), R.T),
-        ("you returned the angles in the reverse order (φ, ϑ, ψ): return (ψ, ϑ, φ)",
-         lambda: _product("ZXZ", got[::-1]), R),
-        ("you returned degrees: return the angles in radians",
-         lambda: _product("ZXZ", np.radians(got)), R),
+        (transposed, lambda: _product(axes, got), R.T),
+        (reversed_, lambda: _product(axes, got[::-1]), R),
+        (say("diagnose.from_matrix.degrees"), lambda: _product(axes, np.radians(got)), R),
+        *specific,
     ]
     checks += [
-        (f"your angles are those of the {_dashed(s)} sequence ({_axes_text(s, ('ψ', 'ϑ', 'φ'))});"
-         " the lecture's sequence is Z-X-Z, ᴵA_K = A_z(ψ) A_x(ϑ) A_z(φ)",
+        (say("diagnose.from_matrix.sequence", seq=_dashed(s), seq_product=_axes_text(s, names),
+             right_seq=_dashed(axes), right=right),
          lambda s=s: _product(s, got), R)
-        for s in _SEQUENCES if s != "ZXZ"
+        for s in _SEQUENCES if s != axes
     ]
     for message, model, target in checks:
         try:
             if _close(model(), target):
-                return message[0].upper() + message[1:] + "."
+                return say("diagnose.one", part=_cap(message))
         except Exception:
             continue
-    if math.hypot(R[0, 2], R[1, 2]) < 1e-6:
-        kind = "ψ + φ (ϑ = 0)" if R[2, 2] > 0 else "ψ − φ (ϑ = π)"
-        return ("R is singular (sin ϑ = 0, gimbal lock): only " + kind + " is determined, and "
-                "atan2 of the vanishing entries R13, R23, R31, R32 gives arbitrary angles. "
-                "Detect sin ϑ ≈ 0 (a tolerance, not == 0), set φ = 0 and take "
-                "ψ = atan2(R21, R11).")
-    return None
+    return singular()
+
+
+def _euler_from_matrix(args, got, expected):
+    """``got`` are the student's angles, ``expected`` the matrix R they must reproduce."""
+    R = expected
+
+    def singular():
+        if math.hypot(R[0, 2], R[1, 2]) < 1e-6:
+            kind = "ψ + φ (ϑ = 0)" if R[2, 2] > 0 else "ψ − φ (ϑ = π)"
+            return say("diagnose.euler.from_matrix.singular", kind=kind)
+        return None
+
+    return _from_matrix(
+        got, R, axes="ZXZ", names=("ψ", "ϑ", "φ"),
+        transposed=say("diagnose.euler.from_matrix.transposed"),
+        reversed_=say("diagnose.euler.from_matrix.reversed"),
+        in_range=lambda theta: -MATCH_TOL <= theta <= math.pi + MATCH_TOL,
+        range_message=lambda theta: say("diagnose.euler.from_matrix.range", theta=f"{theta:.6g}"),
+        specific=[], singular=singular)
+
+
+def _cardan_from_matrix(args, got, expected):
+    """``got`` are the student's angles (α, β, γ), ``expected`` the matrix R they must
+    reproduce as A_x(α) A_y(β) A_z(γ)."""
+    R = expected
+
+    def singular():
+        if math.hypot(R[0, 0], R[0, 1]) < 1e-6:
+            kind = "α + γ (β = π/2)" if R[0, 2] > 0 else "α − γ (β = −π/2)"
+            return say("diagnose.cardan.from_matrix.singular", kind=kind)
+        return None
+
+    # the Euler formulas, copied: the angles are R's Z-X-Z angles (the lecture's other sequence)
+    zxz = (say("diagnose.cardan.from_matrix.zxz"), lambda: _product("ZXZ", got), R)
+    half = math.pi / 2
+    return _from_matrix(
+        got, R, axes="XYZ", names=("α", "β", "γ"),
+        transposed=say("diagnose.cardan.from_matrix.transposed"),
+        reversed_=say("diagnose.cardan.from_matrix.reversed"),
+        in_range=lambda beta: -half - MATCH_TOL <= beta <= half + MATCH_TOL,
+        range_message=lambda beta: say("diagnose.cardan.from_matrix.range", beta=f"{beta:.6g}"),
+        specific=[zxz], singular=singular)
 
 
 def _euler_rates(args, got, expected):
@@ -348,21 +391,30 @@ def _euler_rates(args, got, expected):
     A_IK = matrix_from_euler_zxz(*angles)
     M = euler_zxz_rate_matrix(angles)          # the lecture's matrix: rows (φ̇, ϑ̇, ψ̇)
     candidates = [
-        ("You returned the rates in the reverse order (φ̇, ϑ̇, ψ̇), the row order of the "
-         "lecture's matrix (notebooks/errata.md#e4): return them in the order of the angles, "
-         "(ψ̇, ϑ̇, φ̇).",
-         lambda: expected[::-1]),
-        ("Your rates are those for ω expressed in the inertial frame I: ω_body is expressed in "
-         "the body frame K (notebooks/errata.md#e4).",
-         lambda: _rates_for(angles, A_IK.T @ omega)),
-        ("Your rates use the transpose of the lecture's rate matrix.",
-         lambda: (M.T @ omega)[::-1]),
-        ("You used the transpose of the lecture's rate matrix, and returned (φ̇, ϑ̇, ψ̇) in "
-         "the reverse order.", lambda: M.T @ omega),
-        ("You treated the angles as degrees (np.radians applied to them): they are already in "
-         "radians.", lambda: _rates_for(np.radians(angles), omega)),
-        ("You fed degrees to cos/sin (the angles converted with np.degrees): the inputs are "
-         "radians.", lambda: _rates_for(np.degrees(angles), omega)),
+        (say("diagnose.euler.rates.reversed"), lambda: expected[::-1]),
+        (say("diagnose.euler.rates.world"), lambda: _rates_for(angles, A_IK.T @ omega)),
+        (say("diagnose.euler.rates.transposed"), lambda: (M.T @ omega)[::-1]),
+        (say("diagnose.euler.rates.transposed_reversed"), lambda: M.T @ omega),
+        (say("diagnose.rates.radians"), lambda: _rates_for(np.radians(angles), omega)),
+        (say("diagnose.rates.degrees"), lambda: _rates_for(np.degrees(angles), omega)),
+    ]
+    return _first_match(got, expected, candidates)
+
+
+def _cardan_rates(args, got, expected):
+    """``expected`` are the correct rates (α̇, β̇, γ̇)."""
+    angles, omega = (np.asarray(a, dtype=float) for a in args)
+    A_IK = matrix_from_cardan_xyz(*angles)
+    J = _cardan_jacobian(angles)               # ω_K = J (α̇, β̇, γ̇)
+    candidates = [
+        (say("diagnose.cardan.rates.reversed"), lambda: expected[::-1]),
+        (say("diagnose.cardan.rates.world"), lambda: np.linalg.solve(J, A_IK.T @ omega)),
+        (say("diagnose.cardan.rates.zxz"), lambda: _rates_for(angles, omega)),
+        (say("diagnose.cardan.rates.transposed"), lambda: np.linalg.inv(J).T @ omega),
+        (say("diagnose.rates.radians"),
+         lambda: np.linalg.solve(_cardan_jacobian(np.radians(angles)), omega)),
+        (say("diagnose.rates.degrees"),
+         lambda: np.linalg.solve(_cardan_jacobian(np.degrees(angles)), omega)),
     ]
     return _first_match(got, expected, candidates)
 
@@ -371,6 +423,11 @@ def _rates_for(angles, omega_body) -> np.ndarray:
     """The correct (ψ̇, ϑ̇, φ̇), by inverting ω_K = J(angles) rates with the lab's forward map."""
     J = np.stack([omega_from_euler_zxz_rates(angles, e) for e in np.eye(3)], axis=-1)
     return np.linalg.solve(J, omega_body)
+
+
+def _cardan_jacobian(angles) -> np.ndarray:
+    """J(α, β, γ) with ω_K = J (α̇, β̇, γ̇), from the lab's forward map (defined everywhere)."""
+    return np.stack([omega_from_cardan_xyz_rates(angles, e) for e in np.eye(3)], axis=-1)
 
 
 def _is_rotation(args, got, expected):
@@ -384,13 +441,10 @@ def _is_rotation(args, got, expected):
     gram = float(np.max(np.abs(R.T @ R - np.eye(3))))
     if said:  # accepted a matrix that is not a rotation
         if gram > 1e-9:
-            return (f"You accepted a matrix that is not orthonormal (max |RᵀR − I| = {gram:.3g}): "
-                    "test RᵀR = I with a small tolerance, e.g. 1e-9.")
-        return ("You accepted an orthonormal matrix with det R = −1, a reflection: a rotation "
-                "also needs det R = +1.")
-    return (f"You rejected a rotation matrix (max |RᵀR − I| = {gram:.2g}, det R = "
-            f"{np.linalg.det(R):.15g}): compare with a tolerance (e.g. np.allclose or 1e-9), "
-            "never with ==, since floating-point rotations are orthonormal only to rounding.")
+            return say("diagnose.is_rotation.not_orthonormal", gram=f"{gram:.3g}")
+        return say("diagnose.is_rotation.reflection")
+    return say("diagnose.is_rotation.rejected", gram=f"{gram:.2g}",
+               det=f"{np.linalg.det(R):.15g}")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -402,12 +456,10 @@ def _homogeneous(args, got, expected):
     A, r = (np.asarray(a, dtype=float) for a in args)
     if got.shape == (4, 4) and not _close(got[3], [0.0, 0.0, 0.0, 1.0]):
         if _close(got.T, expected):
-            return ("Your matrix is the transpose of the expected one: ʲr_ji goes in the last "
-                    "column and [0 0 0 1] is the bottom row.")
-        return f"The bottom row must be [0 0 0 1]; yours is {got[3].round(6).tolist()}."
+            return say("diagnose.homogeneous.transposed")
+        return say("diagnose.homogeneous.bottom", row=got[3].round(6).tolist())
     return _first_match(got, expected, [
-        ("The rotation block of your matrix is the transpose of A: D = [[A, r], [0 0 0 1]].",
-         lambda: homogeneous(A.T, r)),
+        (say("diagnose.homogeneous.block_transposed"), lambda: homogeneous(A.T, r)),
     ])
 
 
@@ -416,17 +468,12 @@ def _invert(args, got, expected):
     D = np.asarray(D, dtype=float)
     A, r = D[:3, :3], D[:3, 3]
     return _first_match(got, expected, [
-        ("You transposed the whole 4×4 matrix: only the rotation block is transposed, and the "
-         "translation of the inverse is −Aᵀ r; the bottom row stays [0 0 0 1].", lambda: D.T),
-        ("The translation of the inverse is −Aᵀ r, not −r: the origin must be rotated into the "
-         "other frame too.", lambda: homogeneous(A.T, -r)),
-        ("The translation of the inverse is −Aᵀ r, not −A r.", lambda: homogeneous(A.T, -A @ r)),
-        ("The translation of the inverse is −Aᵀ r: you lost the minus sign.",
-         lambda: homogeneous(A.T, A.T @ r)),
-        ("The rotation block of the inverse is Aᵀ (A⁻¹ = Aᵀ), and its translation −Aᵀ r: you "
-         "only negated r.", lambda: homogeneous(A, -r)),
-        ("The rotation block of the inverse is Aᵀ (A⁻¹ = Aᵀ): you kept A.",
-         lambda: homogeneous(A, -A.T @ r)),
+        (say("diagnose.invert.whole"), lambda: D.T),
+        (say("diagnose.invert.unrotated"), lambda: homogeneous(A.T, -r)),
+        (say("diagnose.invert.not_transposed"), lambda: homogeneous(A.T, -A @ r)),
+        (say("diagnose.invert.sign"), lambda: homogeneous(A.T, A.T @ r)),
+        (say("diagnose.invert.only_negated"), lambda: homogeneous(A, -r)),
+        (say("diagnose.invert.kept_a"), lambda: homogeneous(A, -A.T @ r)),
     ])
 
 
@@ -434,26 +481,14 @@ def _invert(args, got, expected):
 # DH link transform and the RRR
 # ---------------------------------------------------------------------------------------------
 
-_STANDARD_DH = ("this is the standard DH matrix (Spong: Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α), "
-                "the factors in the reverse order); the lecture's link transform is the modified "
-                "(Craig) one, Rot_x(α_{i-1}) Trans_x(a_{i-1}) Rot_z(θ_i) Trans_z(d_i)")
-_SWAPPED = ("you swapped a and d: a_{i-1} is the distance along x_{i-1} (it sits in row 1 of "
-            "the last column), d_i the offset along z_i")
-_ALPHA_SIGN = ("the sign of α is flipped (your Rot_x is the transpose of the lecture's): "
-               "Rot_x(α) = [[1, 0, 0], [0, cos α, −sin α], [0, sin α, cos α]], so entry (2, 3) "
-               "of the link transform is −sin α_{i-1}")
-_THETA_SIGN = ("the sign of θ is flipped (your Rot_z is the transpose of the lecture's): "
-               "Rot_z(θ) has −sin θ in row 1, column 2")
-
-
 def _dh_link(args, got, expected):
     alpha, a, d, theta = (float(v) for v in args)
     options = [
-        [(0, None, "modified"), (1, _STANDARD_DH, "standard")],
-        [(0, None, False), (1, _SWAPPED, True)],
-        [(0, None, 1.0), (1, _ALPHA_SIGN, -1.0)],
-        [(0, None, 1.0), (1, _THETA_SIGN, -1.0)],
-        _unit_options("α and θ"),
+        [(0, None, "modified"), (1, say("diagnose.dh.standard"), "standard")],
+        [(0, None, False), (1, say("diagnose.dh.swapped"), True)],
+        [(0, None, 1.0), (1, say("diagnose.dh.alpha_sign"), -1.0)],
+        [(0, None, 1.0), (1, say("diagnose.dh.theta_sign"), -1.0)],
+        _unit_options("diagnose.angles.dh"),
     ]
 
     def candidates():
@@ -468,31 +503,24 @@ def _dh_link(args, got, expected):
                 return standard_dh_transform(th, dd, aa, al)
 
             yield _sentence(parts), model
-        yield ("Your matrix is the transpose of the link transform: the translation belongs in "
-               "the last column.", lambda: modified_dh_transform(alpha, a, d, theta).T)
+        yield (say("diagnose.dh.transposed"), lambda: modified_dh_transform(alpha, a, d, theta).T)
 
     return _first_match(got, expected, candidates())
-
-
-_TABLE_ROWS = "(α_{i-1}, a_{i-1}, d_i, θ_i offset)"
 
 
 def _rrr_table(args, got, expected):
     (l,) = args
     T = expected
     h = math.pi / 2
+    rows = say("diagnose.table.rows")
     return _first_match(got, expected, [
-        ("The sign of α_1 is flipped: B_2 is B_1 turned by α_1 = −π/2 about x_1, so row 2 of the "
-         "lecture's table starts with −π/2.", lambda: T * [[-1, 1, 1, 1]]),
-        (f"a and d are swapped: the columns are {_TABLE_ROWS}, and l is a_2, the distance along "
-         "x_2 (row 3, column 2).", lambda: T[:, [0, 2, 1, 3]]),
-        ("You wrote α in degrees: the table is in radians (−π/2, not −90).",
+        (say("diagnose.table.alpha_sign"), lambda: T * [[-1, 1, 1, 1]]),
+        (say("diagnose.table.swapped", rows=rows), lambda: T[:, [0, 2, 1, 3]]),
+        (say("diagnose.table.degrees"),
          lambda: np.column_stack([np.degrees(T[:, 0]), T[:, 1:3], np.degrees(T[:, 3])])),
-        ("Your rows are shifted by one, the standard DH numbering (α_i, a_i in row i): the "
-         f"lecture's modified table holds {_TABLE_ROWS} in row i, starting with the row of "
-         "joint 1, [0, 0, 0, 0].", lambda: np.array([[-h, 0, 0, 0], [0, l, 0, 0], [0, 0, 0, 0]])),
-        (f"Your columns are in the standard DH order (θ, d, a, α): the lecture's rows are "
-         f"{_TABLE_ROWS}.", lambda: T[:, ::-1]),
+        (say("diagnose.table.shifted", rows=rows),
+         lambda: np.array([[-h, 0, 0, 0], [0, l, 0, 0], [0, 0, 0, 0]])),
+        (say("diagnose.table.standard_order", rows=rows), lambda: T[:, ::-1]),
     ])
 
 
@@ -518,20 +546,14 @@ def _rrr_variants(q, l: float) -> Iterator[tuple[list[str], Callable]]:
     """Mistake models of the RRR's frames (4, 4, 4), with parts of the message."""
     q = np.asarray(q, dtype=float)
     options = [
-        [(0, None, "modified"), (1, _STANDARD_DH + " (for every link)", "standard")],
-        [(0, None, 1.0), (1, "the sign of α_1 is flipped: the lecture's table has α_1 = −π/2 "
-                             "(row 2)", -1.0)],
-        [(0, None, False), (1, "you swapped a and d in row 3: l is a_2 (along x_2), not d_3",
-                            True)],
-        [(0, None, 1.0), (1, "the joint angles enter with the wrong sign (your Rot_z is the "
-                             "transpose of the lecture's: Rot_z(θ) has −sin θ in row 1, "
-                             "column 2)", -1.0)],
-        _unit_options("the joint angles q"),
+        [(0, None, "modified"), (1, say("diagnose.rrr.standard"), "standard")],
+        [(0, None, 1.0), (1, say("diagnose.rrr.alpha_sign"), -1.0)],
+        [(0, None, False), (1, say("diagnose.rrr.swapped"), True)],
+        [(0, None, 1.0), (1, say("diagnose.rrr.theta_sign"), -1.0)],
+        _unit_options("diagnose.angles.joints"),
         [(0, None, "chained"),
-         (1, "you returned the link transforms ⁱ⁻¹D_i; the frames are the chained products "
-             "⁰D_i = ⁰D_1 ¹D_2 … ⁱ⁻¹D_i (⁰D_0 = I)", "links"),
-         (1, "you multiplied the link transforms in the reverse order (¹D_2 ⁰D_1 …): chains "
-             "multiply left to right, ⁰D_i = ⁰D_{i-1} ⁱ⁻¹D_i", "reverse")],
+         (1, say("diagnose.rrr.links"), "links"),
+         (1, say("diagnose.rrr.reverse"), "reverse")],
     ]
     for _, parts, (conv, s_alpha, swap, s_theta, unit, chaining) in _combinations(options):
 
@@ -552,8 +574,7 @@ def _rrr_variants(q, l: float) -> Iterator[tuple[list[str], Callable]]:
 def _rrr_frames(args, got, expected):
     q, l = args
     if got.shape == (3, 4, 4):
-        return ("Return four frames, ⁰D_0 (the identity), ⁰D_1, ⁰D_2, ⁰D_3: shape (4, 4, 4); "
-                "you returned three.")
+        return say("diagnose.rrr.three_frames")
     return _first_match(got, expected,
                         ((_sentence(parts), model) for parts, model in
                          _rrr_variants(q, float(l))))
@@ -567,25 +588,19 @@ def _rrr_tool(args, got, expected):
         return frames[3, :3, 3] + frames[3, :3, :3] @ r3P
 
     right = np.array([l3, 0.0, 0.0])
-    missing = ("the tool offset is missing: you returned ⁰r_03, the origin of B_3, which does not "
-               "move with q_3 (notebooks/errata.md#e9); P sits at ³r_3P = (l3, 0, 0) in B_3, so "
-               "⁰r_0P = ⁰r_03 + ⁰A_3 ³r_3P")
+    missing = say("diagnose.tool.missing")
     tool_mistakes = [
         (missing, lambda F: F[3, :3, 3]),
-        ("the tool offset ³r_3P = (l3, 0, 0) lies along x_3, not along z_3",
-         lambda F: point(F, np.array([0.0, 0.0, l3]))),
-        ("the tool offset ³r_3P = (l3, 0, 0) lies along x_3, not along y_3",
-         lambda F: point(F, np.array([0.0, l3, 0.0]))),
-        ("the tool offset must be rotated into B_0: ⁰r_0P = ⁰r_03 + ⁰A_3 ³r_3P, not "
-         "⁰r_03 + ³r_3P", lambda F: F[3, :3, 3] + right),
+        (say("diagnose.tool.along_z"), lambda F: point(F, np.array([0.0, 0.0, l3]))),
+        (say("diagnose.tool.along_y"), lambda F: point(F, np.array([0.0, l3, 0.0]))),
+        (say("diagnose.tool.unrotated"), lambda F: F[3, :3, 3] + right),
     ]
 
     def candidates():
         frames = _rrr_chain(l).frames(q)
         for message, model in tool_mistakes:
             yield _sentence([message]), lambda model=model: model(frames)
-        yield (_sentence(["you swapped l and l3: l = a_2 is the link between joints 2 and 3, "
-                          "l3 the tool offset along x_3"]),
+        yield (_sentence([say("diagnose.tool.swapped")]),
                lambda: point(_rrr_chain(l3).frames(q), np.array([l, 0.0, 0.0])))
         for parts, model in _rrr_variants(q, l):
             yield _sentence(parts), lambda model=model: point(model(), right)
@@ -608,51 +623,53 @@ def _orthonormal_error(R: np.ndarray) -> float:
 def _wrong_signs(mask: np.ndarray) -> str:
     cells = [(int(i) + 1, int(j) + 1) for i, j in np.argwhere(mask)]
     if len(cells) == 1:
-        return f"the entry in row {cells[0][0]}, column {cells[0][1]} has the wrong sign"
-    where = ", ".join(f"({i}, {j})" for i, j in cells)
-    return f"the entries at (row, column) {where} have the wrong sign"
+        return say("diagnose.sign.one", row=cells[0][0], column=cells[0][1])
+    return say("diagnose.sign.many", cells=", ".join(f"({i}, {j})" for i, j in cells))
 
 
 def _rotation_finding(R: np.ndarray, E: np.ndarray, what: str) -> str | None:
-    """What is wrong with the rotation (block) ``R`` that should be ``E``, or None."""
+    """What is wrong with the rotation (block) ``R`` that should be ``E`` (a clause), or None;
+    ``what`` names it (a ``diagnose.what.*`` phrase)."""
     if _close(R, E.T) and not _close(R, E):
-        return (f"{what} is the transpose of the expected one: active vs passive rotation "
-                f"matrices ({_ACTIVE['Z']})")
+        return say("diagnose.generic.transpose", what=what, active=_active("Z"))
     wrong = np.abs(R - E) > MATCH_TOL
     flipped = wrong & (np.abs(R + E) <= MATCH_TOL)
-    sign = (f"; {_wrong_signs(flipped)}"
-            if wrong.any() and (flipped == wrong).all() else "")
+    signs = _wrong_signs(flipped) if wrong.any() and (flipped == wrong).all() else ""
     gram = _orthonormal_error(R)
     if gram > 1e-6:
-        return (f"{what} is not orthonormal (max |RᵀR − I| = {gram:.3g}), so it is no rotation"
-                + (sign or ": check each entry, and the signs of the sines, against the "
-                           "lecture's formula"))
+        if signs:
+            return say("diagnose.generic.not_orthonormal", what=what, gram=f"{gram:.3g}",
+                       signs=signs)
+        return say("diagnose.generic.not_orthonormal_check", what=what, gram=f"{gram:.3g}")
     if np.linalg.det(R) < 0:
-        return (f"{what} has det −1: it is orthonormal but a reflection, not a rotation (a "
-                f"rotation is orthonormal with det +1)"
-                + (sign or "; check the signs of the sines against the lecture's formula"))
-    if sign:
-        return f"{what} is a rotation, but not the expected one" + sign
+        if signs:
+            return say("diagnose.generic.reflection", what=what, signs=signs)
+        return say("diagnose.generic.reflection_check", what=what)
+    if signs:
+        return say("diagnose.generic.other_rotation", what=what, signs=signs)
     return None
 
 
 def _generic(got: np.ndarray, expected: np.ndarray) -> str | None:
     if got.shape != expected.shape:
-        return f"Your result has shape {got.shape}; expected shape {expected.shape}."
+        return say("diagnose.generic.shape", got=got.shape, expected=expected.shape)
     if got.shape == (3, 3):
-        finding = _rotation_finding(got, expected, "your matrix")
-        return None if finding is None else finding[0].upper() + finding[1:] + "."
+        finding = _rotation_finding(got, expected, say("diagnose.what.matrix"))
+        return None if finding is None else _sentence([finding])
     if got.shape[-2:] == (4, 4):
         stack = got.reshape(-1, 4, 4)
         want = expected.reshape(-1, 4, 4)
         for k, (D, E) in enumerate(zip(stack, want, strict=True)):
-            where = f" (frame {k})" if got.ndim > 2 else ""
+            framed = got.ndim > 2
             if not _close(D[3], [0.0, 0.0, 0.0, 1.0]):
-                return (f"The bottom row must be [0 0 0 1]{where}; yours is "
-                        f"{D[3].round(6).tolist()}.")
-            finding = _rotation_finding(D[:3, :3], E[:3, :3], f"the rotation block{where}")
+                row = D[3].round(6).tolist()
+                return (say("diagnose.generic.bottom_frame", frame=k, row=row) if framed
+                        else say("diagnose.generic.bottom", row=row))
+            what = (say("diagnose.what.block_frame", frame=k) if framed
+                    else say("diagnose.what.block"))
+            finding = _rotation_finding(D[:3, :3], E[:3, :3], what)
             if finding is not None:
-                return finding[0].upper() + finding[1:] + "."
+                return _sentence([finding])
     return None
 
 
@@ -665,6 +682,8 @@ _HANDLERS: dict[str, Callable] = {
     "matrix_from_cardan_xyz": _cardan_matrix,
     "euler_zxz_from_matrix": _euler_from_matrix,
     "euler_zxz_rates": _euler_rates,
+    "cardan_xyz_from_matrix": _cardan_from_matrix,
+    "cardan_xyz_rates": _cardan_rates,
     "homogeneous": _homogeneous,
     "invert_homogeneous": _invert,
     "dh_link_transform": _dh_link,
@@ -673,7 +692,7 @@ _HANDLERS: dict[str, Callable] = {
     "rrr_tool_point": _rrr_tool,
 }
 # Functions whose ``expected`` is not comparable entry by entry with ``got``.
-_NO_GENERIC = frozenset({"is_rotation_matrix", "euler_zxz_from_matrix"})
+_NO_GENERIC = frozenset({"is_rotation_matrix", "euler_zxz_from_matrix", "cardan_xyz_from_matrix"})
 
 
 # ---------------------------------------------------------------------------------------------
@@ -692,7 +711,7 @@ def _frame_assignment(args, got, expected):
     verdict = check_table(args[0], got, tol=1e-6)
     if verdict.ok:
         return None
-    return f"Frame B_{verdict.frame}: {verdict.reason}."
+    return say("diagnose.frame", frame=verdict.frame, reason=verdict.reason)
 
 
 #: The graded functions of exercise 6 and their robots (lab.robots.model_file names).

@@ -27,6 +27,12 @@ which, and why (:attr:`GradeResult.selection`).
 subprocesses). The reports, Gradescope's ``results.json`` and the gradebook are in
 :mod:`lab.grading.report`.
 
+Language: the feedback is in the language ``lang`` names (``"ko"``, the default, or ``"en"``;
+``python -m lab grade --lang``): the check run gets it as ``$LAB_LANG`` (:data:`lab.locale.ENV`),
+so the plugin writes the checks' titles and feedback in it, and the grader's own texts (why
+these exercises, why the run failed) and the report are written in it too
+(:attr:`GradeResult.lang`).
+
 Every ``OSError`` of the grader's own work becomes a :class:`GraderError` naming what it was
 doing and the path that failed (:func:`_doing`), never a generic message.
 """
@@ -51,7 +57,9 @@ from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, is_dataclass, replace
 from pathlib import Path
 
+from lab import locale
 from lab.grading import report
+from lab.locale import say
 
 #: The exercise checks that ship with the lab.
 CHECKS_DIR = Path(__file__).resolve().parent / "checks"
@@ -148,6 +156,12 @@ class GradeResult:
     #: The sandbox probe's result for this run (:class:`lab.grading.probe.ProbeResult`), when
     #: one was made (``python -m lab grade`` always makes one); the report states it.
     isolation: object | None = None
+    #: The imports left out because the grading has no such module (``import lab``, see
+    #: :attr:`lab.grading.source.Submission.excluded`); the report says so once.
+    excluded: tuple[str, ...] = ()
+    #: The language of the feedback (``"ko"`` / ``"en"``); the report is written in it
+    #: (None: the language in use when it is formatted).
+    lang: str | None = None
 
     @property
     def score(self) -> float:
@@ -172,11 +186,13 @@ class GradeResult:
 
     def to_gradescope(self) -> dict:
         """Gradescope's ``results.json`` (see :func:`lab.grading.report.gradescope_results`)."""
-        return report.gradescope_results(self)
+        with locale.use(self.lang or locale.current()):
+            return report.gradescope_results(self)
 
     def format(self) -> str:
         """The terminal report (see :func:`lab.grading.report.format_report`)."""
-        return report.format_report(self)
+        with locale.use(self.lang or locale.current()):
+            return report.format_report(self)
 
 
 def _limits_json(limits) -> str | None:
@@ -218,8 +234,9 @@ def _parse_results(data, error: str | None) -> list[CheckResult]:
         score = min(max(score, 0.0), points) if math.isfinite(score) else 0.0
         status, output = str(entry["status"]), str(entry.get("output", ""))
         if error is not None:
-            first = error.strip().splitlines()[0] if error.strip() else "the grading failed"
-            score, status, output = 0.0, "failed", f"Not graded: {first}"
+            first = (error.strip().splitlines()[0] if error.strip()
+                     else say("report.grading_failed"))
+            score, status, output = 0.0, "failed", say("report.not_graded", error=first)
         if status not in ("passed", "failed"):
             raise ValueError(f"bad status {status!r}")
         visibility = str(entry.get("visibility", report.VISIBLE))
@@ -286,6 +303,8 @@ def _strings(node, constants: dict[str, tuple[str, ...]], bound: dict[str, tuple
         return tuple(x for e in node.elts for x in _strings(e, constants, {}))
     if isinstance(node, ast.Dict):
         return tuple(x for k in node.keys if k is not None for x in _strings(k, constants, {}))
+    if isinstance(node, ast.Subscript) and isinstance(node.value, ast.Name):
+        return constants.get(node.value.id + "[]", ())  # an item of a dict constant: its values
     return ()
 
 
@@ -299,6 +318,12 @@ def _called(test: ast.AST, helpers: dict[str, int], constants: dict[str, tuple[s
             found = _strings(node.iter, constants, {})
             if found:
                 bound[node.target.id] = found
+        elif (isinstance(node, ast.Assign) and len(node.targets) == 1
+              and isinstance(node.targets[0], ast.Name)
+              and isinstance(node.value, ast.Subscript)):  # func = FUNCS[which]
+            found = _strings(node.value, constants, {})
+            if found:
+                bound[node.targets[0].id] = found
     names: set[str] = set()
     for node in ast.walk(test):
         if not isinstance(node, ast.Call):
@@ -374,6 +399,11 @@ def _scan(paths: list[Path]) -> dict[int, frozenset[str]]:
         constants = {t.id: _strings(node.value, {}, {}) for node in tree.body
                      if isinstance(node, ast.Assign) for t in node.targets
                      if isinstance(t, ast.Name)}
+        constants.update({t.id + "[]": tuple(x for v in node.value.values
+                                             for x in _strings(v, {}, {}))
+                          for node in tree.body if isinstance(node, ast.Assign)
+                          and isinstance(node.value, ast.Dict) for t in node.targets
+                          if isinstance(t, ast.Name)})
         by_name = _EXERCISE_FILE.match(path.name)
         default = _pytestmark(tree.body)
         if default is None and by_name:
@@ -423,8 +453,8 @@ def _first_mark(decorators: list[ast.expr], default: int | None) -> int | None:
 
 def _numbers(exercises) -> str:
     items = list(exercises)
-    word = "exercise" if len(items) == 1 else "exercises"
-    return f"{word} {', '.join(map(str, items))}"
+    return say("report.exercise_one" if len(items) == 1 else "report.exercise_many",
+               numbers=", ".join(map(str, items)))
 
 
 def choose_exercises(submission, table: dict[int, frozenset[str]],
@@ -444,12 +474,12 @@ def choose_exercises(submission, table: dict[int, frozenset[str]],
     if requested is not None:
         chosen = tuple(sorted(set(requested)))
         if not chosen:
-            return None, "every exercise, as asked", False
-        return chosen, f"{_numbers(chosen)}, as asked (--exercise)", False
+            return None, say("report.select_all_asked"), False
+        return chosen, say("report.select_asked", exercises=_numbers(chosen)), False
     recorded = getattr(submission, "exercises", None)
     if recorded:
-        return (tuple(recorded), f"{_numbers(recorded)}, as the notebook records in its "
-                f"metadata (kinematics_lab.exercise)", True)
+        return (tuple(recorded), say("report.select_recorded", exercises=_numbers(recorded)),
+                True)
     note = getattr(submission, "exercises_note", None)
     defined = set(getattr(submission, "functions", ()))  # and those of cells that do not parse
     defined.update(f for b in getattr(submission, "broken", ()) for f in b.defines)
@@ -458,18 +488,19 @@ def choose_exercises(submission, table: dict[int, frozenset[str]],
     some = tuple(n for n, names in known.items() if names & defined)
     prefix = f"{note}; " if note else ""
     if complete:
-        return complete, (f"{_numbers(complete)}: {prefix}the submission defines every "
-                          f"function of {'it' if len(complete) == 1 else 'each'}"), False
+        return complete, say("report.select_complete_one" if len(complete) == 1
+                             else "report.select_complete_many", exercises=_numbers(complete),
+                             note=prefix), False
     if some:
-        return some, (f"{_numbers(some)}: {prefix}the submission defines some of "
-                      f"{'its' if len(some) == 1 else 'their'} functions"), False
-    return None, (f"every exercise: {prefix}the submission defines none of the exercises' "
-                  f"functions"), False
+        return some, say("report.select_some_one" if len(some) == 1
+                         else "report.select_some_many", exercises=_numbers(some),
+                         note=prefix), False
+    return None, say("report.select_none", note=prefix), False
 
 
 def grade(submission_path, exercises: Iterable[int] | None = None, include_hidden: bool = True,
           hidden_dir=None, limits=None, *, checks_dir=None,
-          timeout: float = DEFAULT_TIMEOUT) -> GradeResult:
+          timeout: float = DEFAULT_TIMEOUT, lang: str | None = None) -> GradeResult:
     """Grade one submission (a notebook or a ``.py``) against the exercise checks.
 
     ``exercises``: only the checks of these exercises; None: the exercises the submission is
@@ -479,6 +510,8 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
     folder of instructor check files, collected too. ``limits``: the student process's
     :class:`~lab.grading.sandbox.Limits` (default: the sandbox's defaults). ``checks_dir``
     replaces ``lab/grading/checks`` (for testing the grader). ``timeout`` bounds the whole run.
+    ``lang``: the feedback's language (default: :func:`lab.locale.current`, Korean unless
+    ``$LAB_LANG`` or :func:`lab.locale.use` says otherwise).
 
     Raises ValueError for input the caller must fix: no such file, a symbolic link, a file the
     grader cannot read (too large, nested too deeply: see :mod:`lab.grading.source`);
@@ -486,6 +519,14 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
     points, a file that does not import; the message is pytest's); :class:`GraderError` when
     the machine fails the grader (a full disk, its temporary files).
     """
+    lang = locale.current() if lang is None else lang
+    with locale.use(lang):
+        return _grade(submission_path, exercises, include_hidden, hidden_dir, limits,
+                      checks_dir=checks_dir, timeout=timeout, lang=lang)
+
+
+def _grade(submission_path, exercises, include_hidden, hidden_dir, limits, *, checks_dir,
+           timeout: float, lang: str) -> GradeResult:
     from lab.grading.source import load_submission
 
     start = time.monotonic()
@@ -493,8 +534,10 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
     try:
         submission = load_submission(path)  # bad notebook JSON and such: ValueError, exit 2
     except OSError as exc:
-        raise ValueError(f"cannot read the submission {str(path)!r}: {exc}") from None
+        raise ValueError(say("report.source.cannot_read", path=repr(str(path)), why=exc)) \
+            from None
     dropped = tuple(str(s) for s in getattr(submission, "dropped", ()))
+    excluded = tuple(str(s) for s in getattr(submission, "excluded", ()))
     broken = tuple(getattr(submission, "broken", ()))
     checks = _check_dir(checks_dir if checks_dir is not None else CHECKS_DIR, "checks folder")
     hidden = None
@@ -517,7 +560,7 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
             cmd += ["--lab-limits", limits_json]
         # everything is ready and nothing of the student's has run: the place for a check of
         # the sandbox before the run
-        returncode, output, error = _run(cmd, run_dir, _pytest_env(), timeout)
+        returncode, output, error = _run(cmd, run_dir, _pytest_env(lang), timeout)
 
         if returncode in (2, 3, 4) and not results_path.exists():
             # the checks did not collect (pytest 2: collection errors, 4: usage error such as
@@ -527,33 +570,33 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
         if returncode == 5:
             which = (f" for exercise {', '.join(map(str, exercises))}" if exercises else "")
             if recorded:  # the student's notebook names an exercise this grader has no check of
-                raise ValueError(f"{path.name} records {_numbers(exercises)} in its metadata "
-                                 f"(kinematics_lab.exercise), and there is no check for it; "
-                                 f"grade it with --exercise N")
+                raise ValueError(say("report.recorded_no_check", name=path.name,
+                                     exercises=_numbers(exercises)))
             raise ChecksError(f"there is no check{which} in {str(checks)!r}"
                              + (f" or {str(hidden)!r}" if hidden else ""))
         if error is None and returncode not in (0, 1):
-            error = (f"the check run ended with exit code {returncode}"
+            error = (say("report.run_exit", code=returncode)
                      + (f": {_reason(output)}" if output.strip() else ""))
         with _doing("read the check run's results", results_path):
             try:
                 data = json.loads(results_path.read_text(encoding="utf-8"))
             except FileNotFoundError:
-                data, error = [], error or "the check run left no results"
+                data, error = [], error or say("report.run_no_results")
             except ValueError as exc:
-                data, error = [], error or f"the check run left unreadable results ({exc})"
+                data, error = [], error or say("report.run_unreadable", error=exc)
         try:
             results = _parse_results(data, error)
         except (KeyError, TypeError, ValueError) as exc:
-            results, error = [], error or f"the check run left malformed results ({exc!r})"
+            results, error = [], error or say("report.run_malformed", error=repr(exc))
     if exercises:
         without = [n for n in exercises if n not in {c.exercise for c in results}]
         if without and results:
-            selection += f" ({_numbers(without)} {'has' if len(without) == 1 else 'have'} no check)"
+            selection += say("report.no_check_one" if len(without) == 1
+                             else "report.no_check_many", exercises=_numbers(without))
     return GradeResult(submission=path, checks=results, dropped=dropped,
                        execution_time=time.monotonic() - start, error=error,
                        exercises=tuple(exercises) if exercises else None, selection=selection,
-                       broken=broken)
+                       broken=broken, excluded=excluded, lang=lang)
 
 
 @contextmanager
@@ -590,10 +633,11 @@ def _private_checks(run_dir: Path, checks: Path, hidden: Path | None) -> list[st
     return options
 
 
-def _pytest_env() -> dict[str, str]:
+def _pytest_env(lang: str | None = None) -> dict[str, str]:
     """The check run's environment: this one without pytest's plugin and option variables
-    (``python -I`` ignores the ``PYTHON*`` ones)."""
+    (``python -I`` ignores the ``PYTHON*`` ones), with ``$LAB_LANG`` the feedback's language."""
     env = dict(os.environ, PYTEST_DISABLE_PLUGIN_AUTOLOAD="1")
+    env[locale.ENV] = locale.current() if lang is None else lang
     for name in ("PYTEST_ADDOPTS", "PYTEST_PLUGINS"):
         env.pop(name, None)
     return env
@@ -619,7 +663,7 @@ def _run(cmd: list[str], cwd: Path, env: dict, timeout: float) -> tuple[int, str
         except subprocess.TimeoutExpired:
             _signal_group(proc, signal.SIGKILL)
             out, _ = proc.communicate()
-        return proc.returncode, out or "", f"the checks did not finish within {timeout:g} s"
+        return proc.returncode, out or "", say("report.run_timeout", seconds=f"{timeout:g}")
     except BaseException:
         _signal_group(proc, signal.SIGKILL)
         proc.wait()
@@ -657,7 +701,7 @@ def _failure(exc: Exception) -> str:
     if isinstance(exc, (ValueError, GraderError)) and str(exc):
         return str(exc)
     detail = f": {exc}" if str(exc) else ""
-    return f"the grader failed on this file: {type(exc).__name__}{detail}"
+    return say("report.grader_failed", error=f"{type(exc).__name__}{detail}")
 
 
 def grade_class(paths: Sequence[Path] | str | os.PathLike, jobs: int = 1,
@@ -674,16 +718,19 @@ def grade_class(paths: Sequence[Path] | str | os.PathLike, jobs: int = 1,
         paths = submissions_in(paths)
     if jobs < 1:
         raise ValueError(f"--jobs must be a positive count; got {jobs}")
+    # the pool's threads do not inherit lab.locale.use(): the language goes to each one
+    lang = kwargs.pop("lang", None) or locale.current()
 
     def one(path: Path) -> GradeResult:
         start = time.monotonic()
-        try:
-            return grade(path, **kwargs)
-        except ChecksError:
-            raise  # the checks are broken or absent: every student would fail alike
-        except Exception as exc:  # this student's file, or the machine: an error row
-            return GradeResult(submission=Path(path), error=_failure(exc),
-                               execution_time=time.monotonic() - start)
+        with locale.use(lang):
+            try:
+                return grade(path, lang=lang, **kwargs)
+            except ChecksError:
+                raise  # the checks are broken or absent: every student would fail alike
+            except Exception as exc:  # this student's file, or the machine: an error row
+                return GradeResult(submission=Path(path), error=_failure(exc),
+                                   execution_time=time.monotonic() - start, lang=lang)
 
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         futures = [pool.submit(one, path) for path in paths]
@@ -729,7 +776,7 @@ def _remove_stale(paths: Iterable[Path]) -> None:
 
 
 def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
-                    **options) -> tuple[str, bool]:
+                    lang: str | None = None, **options) -> tuple[str, bool]:
     """What ``python -m lab grade`` does: grade a file or a folder, write the outputs.
 
     A file: the report, Gradescope's results.json at ``json_path`` (a folder: STUDENT.json in
@@ -738,8 +785,17 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
     STUDENT.json per submission in the folder ``json_path``, a summary; ``ok`` means every file
     could be graded. Each file is written once, atomically, by this (trusted) process; the
     files this run will write are removed first, so that when it fails (bad input, broken
-    checks) no earlier result is left looking like this run's. Returns (the text to print, ok).
+    checks) no earlier result is left looking like this run's. ``lang``: the language of the
+    feedback and of every file written (default :func:`lab.locale.current`). Returns (the text
+    to print, ok).
     """
+    lang = locale.current() if lang is None else lang
+    with locale.use(lang):
+        return _grade_and_write(submission, jobs, json_path, csv_path, lang, **options)
+
+
+def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
+                     **options) -> tuple[str, bool]:
     target = Path(submission)
     csv_out = [Path(csv_path)] if csv_path else []
     with _doing("look at the submission", target):
@@ -753,7 +809,7 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
         isolation = verify_isolation(True, siblings=paths, **options)
         start = time.monotonic()
         results = [replace(r, isolation=isolation)
-                   for r in grade_class(paths, jobs=jobs, **options)]
+                   for r in grade_class(paths, jobs=jobs, lang=lang, **options)]
         seconds = time.monotonic() - start
         if csv_path:
             with _doing("write the gradebook", csv_path):
@@ -779,7 +835,7 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
     _remove_stale(json_out + csv_out)
     official = bool(json_out) or options.get("hidden_dir") is not None
     isolation = verify_isolation(official, **options)
-    result = replace(grade(target, **options), isolation=isolation)
+    result = replace(grade(target, lang=lang, **options), isolation=isolation)
     for out in json_out:
         with _doing("write the results file", out):
             report.write_json_atomic(result.to_gradescope(), out)

@@ -66,6 +66,12 @@ trust. :func:`prepare` runs the same probe when the image is built and prints it
 
 The root ``/autograder`` can be moved with the environment variable ``AUTOGRADER_ROOT``
 (the tests run a simulated Gradescope in a temporary folder that way).
+
+Language: the students' feedback is Korean unless the bundle is built with ``--lang en``
+(``python -m lab gradescope --lang en``); ``run_autograder`` grades with ``--lang
+"$LAB_LANG"``, the environment variable (set it in the assignment's environment to override
+the bundle's language) else the built-in default, and its own messages (no file found, the
+refusal, a failed run) are in that language too.
 """
 
 from __future__ import annotations
@@ -74,6 +80,7 @@ import argparse
 import io
 import os
 import re
+import shlex
 import shutil
 import stat
 import sys
@@ -81,6 +88,8 @@ import tomllib
 import zipfile
 from pathlib import Path
 from typing import TYPE_CHECKING
+
+from lab import locale
 
 if TYPE_CHECKING:
     from lab.grading.probe import ProbeResult
@@ -167,6 +176,10 @@ RUN_AUTOGRADER = r"""#!/usr/bin/env bash
 # grader refuses because the sandbox is not isolated.
 ROOT="${AUTOGRADER_ROOT:-/autograder}"
 RESULTS="$ROOT/results/results.json"
+# the feedback's language: $LAB_LANG, else the bundle's (python -m lab gradescope --lang)
+LAB_LANG="${LAB_LANG:-@LANG@}"
+export LAB_LANG
+@MESSAGES@
 mkdir -p "$ROOT/results"
 rm -f "$RESULTS"
 if [ -x "$ROOT/venv/bin/python3" ]; then PATH="$ROOT/venv/bin:$PATH"; fi
@@ -190,8 +203,7 @@ with open(tmp, "w", encoding="utf-8") as f:
 os.replace(tmp, path)
 ' 2>/dev/null; then
     printf '{"score": 0.0, "execution_time": 0.0, "output": "%s", "tests": [], %s}\n' \
-      "The autograder failed before it could grade this submission; tell the course staff." \
-      '"visibility": "visible", "stdout_visibility": "hidden"' > "$RESULTS"
+      "$MSG_CRASHED" '"visibility": "visible", "stdout_visibility": "hidden"' > "$RESULTS"
   fi
 }
 
@@ -204,7 +216,7 @@ SUBMISSION="$(first ipynb)"
 if [ -z "$SUBMISSION" ]; then SUBMISSION="$(first py)"; fi
 if [ -z "$SUBMISSION" ]; then
   echo "no .ipynb or .py file in $ROOT/submission"
-  fallback "No notebook (.ipynb) or Python file (.py) was found in your submission."
+  fallback "$MSG_NO_FILE"
   exit 0
 fi
 
@@ -213,16 +225,15 @@ if [ -d "$ROOT/source/hidden" ]; then ARGS+=(--hidden-dir "$ROOT/source/hidden")
 cd "$ROOT" || exit 0
 LOG="$(mktemp)"
 OUT="$(mktemp)"
-python3 -I -m lab grade "$SUBMISSION" --json "$RESULTS" "${ARGS[@]}" >"$OUT" 2>"$LOG"
+python3 -I -m lab grade "$SUBMISSION" --json "$RESULTS" --lang "$LAB_LANG" "${ARGS[@]}" \
+  >"$OUT" 2>"$LOG"
 STATUS=$?
 cat "$OUT"
 cat "$LOG" >&2
 if grep -q -h "@REFUSAL@" "$LOG" "$OUT"; then
   # not isolated: no score rather than one that cannot be trusted, whatever the exit code
   echo "the grader refused to grade (exit code $STATUS); writing a score of 0"
-  fallback "This submission was not graded: the autograder could not verify that your code \
-runs isolated from the grader, so it gives no score rather than one that cannot be trusted. \
-Please tell the course staff; your submission is kept and can be regraded.
+  fallback "$MSG_REFUSED
 
 $(grep -h -m 5 -A 3 "@REFUSAL@" "$LOG" "$OUT" | cut -c 1-4000)"
 elif [ "$STATUS" -gt 1 ] || ! python3 -I -c '
@@ -232,7 +243,8 @@ assert isinstance(data, dict) and isinstance(data.get("score"), (int, float))
 assert isinstance(data.get("tests", []), list)
 ' "$RESULTS" 2>/dev/null; then
   echo "grading failed (exit code $STATUS); writing a score of 0"
-  fallback "The autograder could not grade $(basename "$SUBMISSION"):
+  # shellcheck disable=SC2059  # the format is the bundle's own message
+  fallback "$(printf "$MSG_FAILED" "$(basename "$SUBMISSION")")
 $(tail -n 20 "$LOG")"
 fi
 rm -f "$LOG" "$OUT"
@@ -281,10 +293,35 @@ def _exercises_with_checks(*folders) -> set[int]:
     return found
 
 
+#: run_autograder's own messages to the student (shell variables; MSG_FAILED is a printf format
+#: with the file's name as its %s): the keys of lab.locale's "report" area.
+_SCRIPT_MESSAGES = {"MSG_NO_FILE": "report.gs.no_file", "MSG_REFUSED": "report.gs.refused",
+                    "MSG_FAILED": "report.gs.failed", "MSG_CRASHED": "report.gs.crashed"}
+
+
+def _script_messages() -> str:
+    """The shell lines that set run_autograder's messages in the language of ``$LAB_LANG``."""
+    lines = ['case "$LAB_LANG" in']
+    for lang in locale.LANGS:
+        values = " ".join(f"{var}={shlex.quote(locale.say(key, lang=lang, name='%s'))}"
+                          for var, key in _SCRIPT_MESSAGES.items())
+        lines.append(f"  {lang}) {values} ;;")
+    lines.append(f"  *) echo \"warning: LAB_LANG={'$'}LAB_LANG is not one of "
+                 f"{', '.join(locale.LANGS)}\"; LAB_LANG={locale.DEFAULT}")
+    default = " ".join(f"{var}={shlex.quote(locale.say(key, lang=locale.DEFAULT, name='%s'))}"
+                       for var, key in _SCRIPT_MESSAGES.items())
+    lines.append(f"     {default} ;;")
+    lines.append("esac")
+    return "\n".join(lines)
+
+
 def bundle_files(repo: Path = REPO, hidden_dir=None,
-                 exercises=None) -> dict[str, Path | str]:
-    """What goes into the zip: {name in the zip: file on disk, or the text of a script}."""
+                 exercises=None, lang: str = locale.DEFAULT) -> dict[str, Path | str]:
+    """What goes into the zip: {name in the zip: file on disk, or the text of a script}.
+    ``lang``: the feedback's default language (run_autograder's ``$LAB_LANG`` overrides it)."""
     repo = Path(repo)
+    if lang not in locale.LANGS:
+        raise ValueError(f"--lang must be one of {', '.join(locale.LANGS)}; got {lang!r}")
     missing = [p for p in ("lab", "models", "pyproject.toml", "README.md")
                if not (repo / p).exists()]
     if missing:
@@ -303,7 +340,8 @@ def bundle_files(repo: Path = REPO, hidden_dir=None,
     out: dict[str, Path | str] = {
         "setup.sh": SETUP_SH.replace("@EXTRAS@", extras),
         "run_autograder": RUN_AUTOGRADER.replace("@GRADE_ARGS@", " ".join(grade_args))
-        .replace("@RUNTIME@", RUNTIME_DIR).replace("@REFUSAL@", REFUSAL),
+        .replace("@RUNTIME@", RUNTIME_DIR).replace("@REFUSAL@", REFUSAL)
+        .replace("@MESSAGES@", _script_messages()).replace("@LANG@", lang),
     }
     for folder in ("lab", "models"):
         for path, rel in _files(repo / folder):
@@ -322,17 +360,19 @@ def bundle_files(repo: Path = REPO, hidden_dir=None,
     return out
 
 
-def build(out="autograder.zip", hidden_dir=None, exercises=None, repo: Path = REPO) -> Path:
+def build(out="autograder.zip", hidden_dir=None, exercises=None, repo: Path = REPO,
+          lang: str = locale.DEFAULT) -> Path:
     """Write the Gradescope autograder zip to ``out``; returns its path.
 
     ``hidden_dir``: a folder of instructor check files, bundled as ``hidden/`` and graded with
     ``--hidden-dir`` (their checks' details are shown after the grades are published).
     ``exercises``: grade only these exercises (one Gradescope assignment per exercise
-    notebook); default all.
+    notebook); default all. ``lang``: the language of the students' feedback (``"ko"``, the
+    default, or ``"en"``; ``$LAB_LANG`` in the assignment's environment overrides it).
     """
     from lab.grading.report import write_bytes_atomic
 
-    files = bundle_files(repo, hidden_dir, exercises)
+    files = bundle_files(repo, hidden_dir, exercises, lang)
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w") as zf:
         for name, item in files.items():
@@ -450,7 +490,7 @@ def _main(argv=None) -> int:
         print(f"warning: {venv} is a symbolic link and was not locked away")
     if result is None:
         return 0
-    print(f"isolation: {result.summary()}")
+    print(f"isolation: {result.summary(lang='en')}")  # setup.sh: the instructor's log
     if result.error:
         return 1  # the sandbox cannot even start: no submission could be graded
     if not result.isolated:

@@ -21,7 +21,14 @@ default), ``--no-hidden`` (leave the hidden checks out), ``--lab-limits JSON`` (
 
 Markers: ``points(p)`` (required on every check: its maximum score), ``exercise(n)`` (or the
 ``test_ex<N>_`` file name), ``hidden`` (Gradescope visibility "after_published"; the terminal
-report shows its score only; ``hidden(False)`` makes a check of ``--hidden-dir`` visible).
+report shows its score only; ``hidden(False)`` makes a check of ``--hidden-dir`` visible),
+``title(ko="…")`` (the check's Korean title; the English one is its docstring's first line).
+
+Language: every text of the feedback is a message of :mod:`lab.locale` (areas ``report`` and
+``checks``) in the language of ``$LAB_LANG`` (the grader's ``--lang`` sets it; Korean by
+default), the check's title too (``title(ko=…)`` under ``ko``, the docstring under ``en``). The
+sandbox's messages about the student's code (a missing function, a timeout, an import that
+failed) are put in that language here.
 
 Scoring: a check scores points × credit / cases, where each case recorded through ``cases``
 earns a credit between 0 and 1 by one of three rules, so that a function that ignores its input
@@ -75,15 +82,17 @@ import pytest
 from lab.grading.report import (
     HIDDEN,
     VISIBLE,
+    display_width,
     format_points,
     format_value,
     labelled,
+    pad,
     write_json_atomic,
 )
+from lab.locale import current, say
 
 _EXERCISE_FILE = re.compile(r"^test_ex(\d+)(?:_|\.py$)")
-_NOT_RUN = "Not run: grading stopped before this check."
-_LABEL = 9  # width of "Expected:", so that the values line up
+_LABELS = ("report.input", "report.expected", "report.received")
 
 
 @dataclass(frozen=True)
@@ -108,6 +117,9 @@ class _State:
         self.items: list[pytest.Item] = []
         self.collected = False  # the checks collected and validated
         self.outcomes: dict[str, _Outcome | None] = {}  # None: skipped, not scored
+        #: The names the submission's left-out imports would have bound (``lab``, ``rot_x``):
+        #: a function that uses one fails with a note that it is not there when grading.
+        self.excluded_names: frozenset[str] = frozenset()
 
 
 _STATE = pytest.StashKey[_State]()
@@ -145,6 +157,9 @@ def pytest_configure(config: pytest.Config) -> None:
     config.addinivalue_line(
         "markers", "hidden(flag=True): details shown after the grades are published "
         "(Gradescope visibility after_published); the terminal shows the score only")
+    config.addinivalue_line(
+        "markers", "title(ko=...): the check's title in Korean, shown under --lang ko (the "
+        "English title is the docstring's first line)")
     results = config.getoption("lab_results")
     if results and not config.getoption("submission"):
         raise pytest.UsageError("--lab-results needs --submission PATH: the file to grade")
@@ -168,11 +183,29 @@ def _number(value) -> bool:
             and math.isfinite(value))
 
 
-def _readable_name(item: pytest.Function) -> str:
-    """The docstring's first line, else the function's name without ``test_``; with the
-    parameters' id."""
+def _title(item: pytest.Function, errors: list[str]) -> str | None:
+    """The ``title(ko="…")`` marker's Korean title (None without the marker)."""
+    marker = item.get_closest_marker("title")
+    if marker is None:
+        return None
+    text = marker.kwargs.get("ko")
+    if marker.args or set(marker.kwargs) != {"ko"} or not isinstance(text, str) \
+            or not text.strip() or "\n" in text.strip():
+        errors.append(f"{item.nodeid}: @pytest.mark.title needs one line of text as ko=\"…\"; "
+                      f"got title(*{marker.args!r}, **{marker.kwargs!r})")
+        return None
+    return text.strip().rstrip(".")
+
+
+def _readable_name(item: pytest.Function, errors: list[str] | None = None) -> str:
+    """The check's title in the language in use: under ``ko`` its ``title(ko=…)`` marker, else
+    (and under ``en``) the docstring's first line, else the function's name without ``test_``;
+    with the parameters' id."""
     doc = inspect.getdoc(getattr(item, "function", None))
-    if doc and doc.strip():
+    korean = _title(item, [] if errors is None else errors)
+    if korean is not None and current() == "ko":
+        base = korean
+    elif doc and doc.strip():
         base = doc.strip().splitlines()[0].rstrip(".")
     else:
         base = item.originalname.removeprefix("test_")
@@ -223,7 +256,8 @@ def _describe(item: pytest.Item, hidden_dir: Path | None, errors: list[str]) -> 
     hidden = in_hidden_dir if marker is None else bool(marker.args[0] if marker.args else True)
     if points is None or exercise is None:
         return None
-    return _Check(_readable_name(item), exercise, points, HIDDEN if hidden else VISIBLE)
+    name = _readable_name(item, errors)
+    return _Check(name, exercise, points, HIDDEN if hidden else VISIBLE)
 
 
 def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config,
@@ -274,7 +308,8 @@ class _Case:
     want: bool | None = None  # predicate cases: the true class
 
 
-_CLASSES = ("cases whose answer is True", "cases whose answer is False")
+def _default_classes() -> tuple[str, str]:
+    return say("report.class_true"), say("report.class_false")
 
 
 class Cases:
@@ -387,28 +422,23 @@ class Cases:
         lines = []
         if not self.failed:
             if self.total:
-                lines.append(f"All {self.total} cases passed.")
+                lines.append(say("report.all_passed", total=self.total))
         else:
-            lines = [f"{self.passed} of {self.total} cases passed. The first that failed "
-                     f"(case {self.first_failure_index}):"]
+            lines = [say("report.some_passed", passed=self.passed, total=self.total,
+                         index=self.first_failure_index)]
             lines += ["  " + line for line in (self.first_failure or "").splitlines()]
             if self.failed > 1:
                 others = self.failed - 1
-                lines.append(f"({others} more case{'s' if others > 1 else ''} failed.)")
+                lines.append(say("report.more_failed_one" if others == 1
+                                 else "report.more_failed_many", count=others))
         for func, lone in self._uncredited().items():
-            lines.append(
-                f"{lone} passed case{'s' if lone > 1 else ''} of {func}() earn{'s' * (lone == 1)} "
-                f"nothing: {func}() got no case with another answer right, so "
-                f"{'these cases' if lone > 1 else 'this case'} would pass with a function that "
-                f"returns a constant (a right answer counts where the function also tells "
-                f"inputs with other answers apart).")
+            lines.append(say("report.uncredited_one" if lone == 1 else "report.uncredited_many",
+                             count=lone, func=func))
         for func, (tp, p, tn, n, j) in self._youden().items():
             if tp < p or tn < n:
-                yes, no = self._classes.get(func, _CLASSES)
-                lines.append(
-                    f"{func}(): right on {tp} of {p} {yes} and {tn} of {n} {no}; a predicate "
-                    f"earns TPR + TNR − 1 = {tp}/{p} + {tn}/{n} − 1 = {_fraction(j)} of its "
-                    f"cases (at least 0), so that answering one class only earns nothing.")
+                yes, no = self._classes.get(func) or _default_classes()
+                lines.append(say("report.youden", func=func, tp=tp, p=p, tn=tn, n=n, yes=yes,
+                                 no=no, j=_fraction(j)))
         return "\n".join(lines)
 
 
@@ -457,14 +487,19 @@ def _truth(ok, where: str) -> bool:
 
 
 def _describe_case(input, expected, got, frame, mistake, note) -> str:
+    """One case as the feedback shows it: the input, expected and received values one under
+    the other (their labels padded to one terminal width, so the values line up), then the
+    first frame that differs, the likely mistake and the note."""
     lines = []
-    for label, value in (("Input:", input), ("Expected:", expected), ("Received:", got)):
+    labels = [say(key) for key in _LABELS]
+    width = max(map(display_width, labels))
+    for label, value in zip(labels, (input, expected, got), strict=True):
         if value is not None:
-            lines.append(labelled(label.ljust(_LABEL), format_value(value)))
+            lines.append(labelled(pad(label, width), format_value(value)))
     if frame:
-        lines.append(f"First frame that differs: {frame}")
+        lines.append(say("report.frame", frame=frame))
     if mistake:
-        lines.append(f"Likely mistake: {mistake}")
+        lines.append(say("report.mistake", mistake=mistake))
     if note:
         lines.append(str(note))
     return "\n".join(lines)
@@ -517,7 +552,9 @@ class _Workers:
         raw = self.config.getoption("lab_limits")
         limits = Limits(**json.loads(raw)) if raw else Limits()
         try:
-            process = StudentProcess(load_submission(path), limits)
+            submission = load_submission(path)
+            self.config.stash[_STATE].excluded_names = frozenset(submission.excluded_names)
+            process = StudentProcess(submission, limits)
             process.__enter__()
         except Exception as exc:
             if not _is_student_error(exc):  # the grader's failure, not the student's: stop
@@ -562,9 +599,75 @@ def _is_student_error(exc: BaseException) -> bool:
     return isinstance(exc, StudentError)
 
 
-def _student_reason(exc: BaseException) -> str:
-    message = getattr(exc, "message", None) or str(exc)
-    return str(message).strip() or f"your code failed ({getattr(exc, 'kind', 'error')})"
+# The sandbox's messages about the student's code (lab.grading.sandbox, lab.grading.worker), in
+# English there: each pattern's fields go into a message of lab.locale; "inner" is translated
+# again (the error an import met). A message no pattern knows is shown as it is.
+_SANDBOX = [(re.compile(pattern, re.DOTALL), key) for pattern, key in (
+    (r"the submission defines no function (?P<func>.+?)\(\)", "report.missing"),
+    (r"(?P<func>.+?)\(\) did not finish within (?P<seconds>\S+) s \(an endless loop\?\); it "
+     r"was stopped and is not run again", "report.sandbox_timeout"),
+    (r"(?P<func>.+?)\(\) wrote more than (?P<mb>\S+) MB of files; it was stopped and is not "
+     r"run again", "report.sandbox_disk"),
+    (r"the worker process running (?P<func>.+?)\(\) died \((?P<status>.*)\); the function is "
+     r"not run again", "report.sandbox_died"),
+    (r"the worker's reply to (?P<func>.+?)\(\) was not readable \((?P<why>.*)\); the function "
+     r"is not run again", "report.sandbox_unreadable"),
+    (r"importing the submission did not finish within (?P<seconds>\S+) s \(an endless loop "
+     r"at the top level\?\)", "report.import_timeout"),
+    (r"importing the submission wrote more than (?P<mb>\S+) MB of files", "report.import_disk"),
+    (r"the worker ended while importing the submission \((?P<status>.*)\)",
+     "report.import_died"),
+    (r"the submission could not be imported again after a failed call: (?P<inner>.*)",
+     "report.import_again"),
+    (r"importing the submission failed: (?P<inner>.*)", "report.import_failed"),
+    (r"the function returned more than (?P<count>\d+) numbers", "report.too_many_numbers"),
+    (r"the function returned (?P<what>.*)", "report.returned"),
+    (r"the result cannot be read as an array of numbers \((?P<why>.*)\)", "report.not_numbers"),
+    (r"the result is nested too deeply", "report.result_deep"),
+    (r"a number too large for a float", "report.number_too_large"),
+    (r"SystemExit: (?P<value>.*) \(the code called sys\.exit\)", "report.sys_exit"),
+    (r"MemoryError \(a submission may use at most (?P<gb>\S+) GB of memory\)",
+     "report.memory"),
+)]
+#: What an exception's message says when the student's code needs something the grading does
+#: not have: a module (``No module named 'lab'``) or a name a left-out import would have bound.
+_NO_MODULE = re.compile(r"No module named '(?P<name>[^'.]+)")
+_UNDEFINED = re.compile(r"name '(?P<name>\w+)' is not defined")
+
+
+def _sandbox_text(message: str, depth: int = 0) -> str:
+    """A sandbox message in the language in use (see :data:`_SANDBOX`)."""
+    for pattern, key in _SANDBOX:
+        match = pattern.fullmatch(message)
+        if match:
+            fields = match.groupdict()
+            if "inner" in fields and depth < 3:
+                fields["inner"] = _sandbox_text(fields["inner"], depth + 1)
+            return say(key, **fields) if fields else say(key)
+    return message
+
+
+def _unavailable_note(message: str, excluded: frozenset[str]) -> str | None:
+    """The note for code that uses a module the grading has not (``lab``, ``mujoco``, a
+    left-out import's name), or None."""
+    import sys
+
+    found = _NO_MODULE.search(message)
+    if found and found.group("name") not in sys.stdlib_module_names:
+        return say("report.not_in_grading", name=found.group("name"))
+    found = _UNDEFINED.search(message)
+    if found and found.group("name") in excluded:
+        return say("report.not_in_grading", name=found.group("name"))
+    return None
+
+
+def _student_reason(exc: BaseException, excluded: frozenset[str] = frozenset()) -> str:
+    message = str(getattr(exc, "message", None) or str(exc)).strip()
+    if not message:
+        return say("report.code_failed", kind=getattr(exc, "kind", "error"))
+    text = _sandbox_text(message)
+    note = _unavailable_note(message, excluded)
+    return text + (f"\n{note}" if note else "")
 
 
 def _short(text: str, lines: int = 20) -> str:
@@ -572,13 +675,15 @@ def _short(text: str, lines: int = 20) -> str:
     return "\n".join(parts[:lines] + (["…"] if len(parts) > lines else []))
 
 
-def _error_text(excinfo: pytest.ExceptionInfo, stage: str) -> str:
+def _error_text(excinfo: pytest.ExceptionInfo, stage: str,
+                excluded: frozenset[str] = frozenset()) -> str:
+    """``stage``: "start" (the setup failed) or "finish" (the check did)."""
     exc = excinfo.value
     if _is_student_error(exc):
-        return _student_reason(exc)
+        return _student_reason(exc, excluded)
     if isinstance(exc, pytest.fail.Exception):
-        return _short(str(exc.msg if hasattr(exc, "msg") else exc))
-    return _short(f"The check could not {stage}: {excinfo.typename}: {exc}")
+        return _short(_sandbox_text(str(exc.msg if hasattr(exc, "msg") else exc)))
+    return _short(say(f"report.could_not_{stage}", error=f"{excinfo.typename}: {exc}"))
 
 
 def _case_score(points: float, cases: Cases) -> tuple[float, bool]:
@@ -588,7 +693,8 @@ def _case_score(points: float, cases: Cases) -> tuple[float, bool]:
     return round(min(points, float(score)), 6), credit == cases.total
 
 
-def _score(check: _Check, cases: Cases | None, excinfo) -> _Outcome | None:
+def _score(check: _Check, cases: Cases | None, excinfo,
+           excluded: frozenset[str] = frozenset()) -> _Outcome | None:
     points = check.points
     if excinfo is None:
         if cases is None or not cases.total:
@@ -596,27 +702,27 @@ def _score(check: _Check, cases: Cases | None, excinfo) -> _Outcome | None:
         try:
             score, full = _case_score(points, cases)
         except ValueError as exc:  # the check's own mistake (a predicate with one class)
-            return _Outcome(0.0, "failed", f"The check could not finish: {exc}")
+            return _Outcome(0.0, "failed", say("report.could_not_finish", error=exc))
         return _Outcome(points if full else score, "passed" if full else "failed",
                         cases.feedback())
     if excinfo.errisinstance(pytest.skip.Exception):
         return None
     exc = excinfo.value
     if _is_student_error(exc):
-        return _Outcome(0.0, "failed", _student_reason(exc))
+        return _Outcome(0.0, "failed", _student_reason(exc, excluded))
     if cases is not None and cases.required is not None:
         return _Outcome(0.0, "failed", cases.required)
     if isinstance(exc, (AssertionError, pytest.fail.Exception)):
-        message = _error_text(excinfo, "finish")
+        message = _error_text(excinfo, "finish", excluded)
         if cases is not None and cases.total:
             try:
                 score, full = _case_score(points, cases)
             except ValueError as error:
-                return _Outcome(0.0, "failed", f"The check could not finish: {error}")
+                return _Outcome(0.0, "failed", say("report.could_not_finish", error=error))
             text = "" if full else cases.feedback()
             return _Outcome(score, "failed", "\n".join(filter(None, [text, message])))
         return _Outcome(0.0, "failed", message)
-    return _Outcome(0.0, "failed", _error_text(excinfo, "finish"))
+    return _Outcome(0.0, "failed", _error_text(excinfo, "finish", excluded))
 
 
 @pytest.hookimpl(wrapper=True)
@@ -627,11 +733,13 @@ def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo):
     if check is None or state is None:
         return report
     if report.when == "setup" and report.failed:
-        state.outcomes[item.nodeid] = _Outcome(0.0, "failed", _error_text(call.excinfo, "start"))
+        state.outcomes[item.nodeid] = _Outcome(0.0, "failed", _error_text(
+            call.excinfo, "start", state.excluded_names))
     elif report.when == "setup" and report.skipped:
         state.outcomes[item.nodeid] = None
     elif report.when == "call":
-        outcome = _score(check, item.stash.get(_CASES, None), call.excinfo)
+        outcome = _score(check, item.stash.get(_CASES, None), call.excinfo,
+                         state.excluded_names)
         state.outcomes[item.nodeid] = outcome
         if outcome is not None and outcome.status == "failed" and report.passed:
             report.outcome = "failed"  # a failing case fails the check
@@ -651,7 +759,7 @@ def _entries(state: _State, final: bool) -> list[dict]:
             if outcome is None:  # skipped: not part of the grade
                 continue
         else:
-            outcome = _Outcome(0.0, "failed", _NOT_RUN)
+            outcome = _Outcome(0.0, "failed", say("report.not_run"))
         out.append({"name": check.name, "exercise": check.exercise, "points": check.points,
                     "score": min(check.points, max(0.0, outcome.score)),
                     "status": outcome.status, "visibility": check.visibility,

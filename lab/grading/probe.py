@@ -138,24 +138,28 @@ class ProbeResult:
             out.append("namespaces (need root with CAP_SYS_ADMIN)")
         return out
 
-    def summary(self) -> str:
-        """One line for a report: verified, or what leaked."""
-        active = ", ".join(self.measures) or "none"
+    def summary(self, lang: str | None = None) -> str:
+        """One line for a report, in ``lang`` (default: :func:`lab.locale.current`): verified,
+        or what leaked. The measures' names (``landlock(abi=7)``, …) are the sandbox's own."""
+        from lab.locale import say
+
+        active = ", ".join(self.measures) or say("probe.none", lang=lang)
         if self.isolated:
-            return f"isolated (checked {self.tried} canaries; active: {active})"
+            return say("probe.isolated", lang=lang, tried=self.tried, active=active)
         if self.error:
-            return f"NOT verified: {self.error}"
-        return (f"NOT isolated: the student's code could reach {'; '.join(self.leaks)} "
-                f"(active: {active})")
+            return say("probe.not_verified", lang=lang, error=self.error)
+        return say("probe.not_isolated", lang=lang, leaks="; ".join(self.leaks), active=active)
 
     def refusal(self) -> str:
-        """Why official grading refuses, naming what leaked and which layers are missing."""
+        """Why official grading refuses, naming what leaked and which layers are missing (in
+        English: it is the instructor's, whatever language the students' feedback is in)."""
         if self.error:
             return (f"refusing official grading: the sandbox could not be verified here: "
                     f"{self.error}. `python -m lab grade --check-isolation` runs the probe "
                     f"alone.")
         missing = ", ".join(self.missing()) or "none of the layers"
-        return (f"refusing official grading: the sandbox is not isolated here. {self.summary()}."
+        return (f"refusing official grading: the sandbox is not isolated here. "
+                f"{self.summary(lang='en')}."
                 f" Missing: {missing}. Grade as root, on a kernel with Landlock, or set "
                 f"LAB_STUDENT_RUNTIME to a numpy-only runtime; `python -m lab grade "
                 f"--check-isolation` shows the probe's result.")

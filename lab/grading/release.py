@@ -25,6 +25,10 @@ nested BEGIN, a marker line that is not exactly a marker comment, a block outsid
 cell that does not parse as Python before or after the replacement; an output folder inside the
 source folder is refused. Nothing is written unless every notebook releases cleanly.
 
+Beside the notebooks, :func:`release` copies the exercises' shared pages (:data:`SHARED_PAGES`,
+today ``RULES.md``: the rules of every exercise, in Korean, which each exercise links as
+``RULES.md``) from the source folder, byte for byte, when they are there.
+
 Every file written here is mode 0644 and every folder created for it 0755, whatever the umask:
 each file is written to a temporary file beside it and renamed into place.
 
@@ -38,10 +42,12 @@ without the repository, and optionally a zip of it (``DIR.zip``, holding ``DIR/`
       errata.md                          the lab's errata page, notebooks/errata.md (if present)
       01_rotations.ipynb ...             the lecture notebooks, notebooks/0*.ipynb, outputs stripped
       exercises/ex1_rotations.ipynb ...  the student versions, as release writes them
+      exercises/RULES.md                 the exercises' shared rules page (if present)
       kinematics_lab-<version>-py3-none-any.whl   the lab, built from the source checkout
 
 The layout mirrors ``notebooks/``, so the notebooks' relative links (``errata.md`` from a lecture
-notebook, ``../errata.md`` from an exercise) resolve in the repository and in the pack alike.
+notebook, ``../errata.md`` and ``RULES.md`` from an exercise) resolve in the repository and in
+the pack alike.
 Every notebook of the pack starts (before its first code cell) with :func:`setup_cell`: when
 ``import lab`` fails, it installs the wheel found beside the notebook or one folder up with
 ``%pip install``; otherwise it does nothing. It is one top-level ``try`` statement and imports
@@ -74,6 +80,7 @@ from lab.grading.report import write_bytes_atomic
 __all__ = [
     "EXERCISES_DIR",
     "SETUP_TAG",
+    "SHARED_PAGES",
     "STUB",
     "clean_notebook",
     "exercise_number",
@@ -91,6 +98,9 @@ _PACKAGE_DIR = Path(__file__).resolve().parent.parent
 EXERCISES_DIR = _PACKAGE_DIR.parent / "notebooks" / "exercises"
 #: What replaces a solution block (at the block's indentation).
 STUB = 'raise NotImplementedError("{name}: your code here")'
+#: The exercises' shared pages: copied as they are beside the student versions (release, pack)
+#: when the instructor folder has them; the exercises link them by these names.
+SHARED_PAGES = ("RULES.md",)
 #: The tag of the first code cell that :func:`pack` puts in every notebook.
 SETUP_TAG = "kinematics-lab-setup"
 #: Released files and the folders created for them.
@@ -292,9 +302,11 @@ def release(out_dir, src_dir=None) -> list[Path]:
 
     ``src_dir`` defaults to :data:`EXERCISES_DIR` (``notebooks/exercises/``); ``out_dir`` is
     created if needed (mode 0755) and must not lie inside ``src_dir``. Existing files of the
-    same names are replaced; each file is written mode 0644. Returns the written paths, sorted
-    by name. Raises ``ValueError`` for a bad folder, no notebooks, or a notebook that cannot be
-    released (see the module docstring); nothing is written then.
+    same names are replaced; each file is written mode 0644. The shared pages
+    (:data:`SHARED_PAGES`) of ``src_dir`` are copied beside them. Returns the written paths:
+    the notebooks sorted by name, then the shared pages. Raises ``ValueError`` for a bad
+    folder, no notebooks, or a notebook that cannot be released (see the module docstring);
+    nothing is written then.
     """
     src = _exercises_dir(src_dir)
     out = Path(out_dir).resolve()
@@ -303,8 +315,15 @@ def release(out_dir, src_dir=None) -> list[Path]:
                          f"the instructor notebooks' folder {str(src)!r}, whose files they would "
                          f"replace or sit beside; choose another --out")
     released = _released(src)
+    pages = _shared_pages(src)
     _make_dirs(out)
-    return [_write(out / name, _notebook_bytes(nb)) for name, nb in released]
+    written = [_write(out / name, _notebook_bytes(nb)) for name, nb in released]
+    return written + [_write(out / page.name, page.read_bytes()) for page in pages]
+
+
+def _shared_pages(src: Path) -> list[Path]:
+    """The shared pages (:data:`SHARED_PAGES`) that the exercise folder ``src`` holds."""
+    return [src / name for name in SHARED_PAGES if (src / name).is_file()]
 
 
 # --- the student pack ------------------------------------------------------------------------
@@ -434,11 +453,15 @@ def _title(nb, default: str) -> str:
 
 
 def student_readme(wheel_name: str, lectures: list[tuple[str, str]],
-                   exercises: list[tuple[str, str]], errata: bool) -> str:
+                   exercises: list[tuple[str, str]], errata: bool, rules: bool = False) -> str:
     """The pack's README.md, in Korean: what is in it, opening the notebooks in Jupyter or
-    Colab, grading one's own notebook. ``lectures`` and ``exercises``: (file name, title)."""
+    Colab, grading one's own notebook. ``lectures`` and ``exercises``: (file name, title);
+    ``rules``: whether the pack has ``exercises/RULES.md``."""
     rows = [f"| `{name}` | {title} |" for name, title in lectures]
     rows += [f"| `exercises/{name}` | {title} |" for name, title in exercises]
+    if rules:
+        rows.append("| `exercises/RULES.md` | 연습 문제의 규칙: 어디에 쓰고, 무엇을 써도 되고, "
+                    "어떻게 채점하는지 |")
     if errata:
         rows.append("| `errata.md` | 정오표: 강의 자료에서 틀리거나 서로 어긋난 곳과, 이 실습이 "
                     "대신 따르는 것 |")
@@ -490,7 +513,8 @@ Colab 의 런타임이 새로 시작되면 업로드한 파일이 지워지므�
 ## 연습 문제 풀고 채점하기
 
 연습 노트북에서 `raise NotImplementedError("...: your code here")` 줄을 여러분의 코드로 바꾸고,
-「스스로 확인 (self-check)」 셀로 MuJoCo 와 비교해 봅니다. 함수의 이름과 인자는 바꾸지 마세요.
+함수마다 붙은 자가 점검(self-check) 셀로 MuJoCo 와 비교해 봅니다. 함수의 이름과 인자는 바꾸지
+마세요. 규칙은 `exercises/RULES.md` 에 한 번 정리되어 있습니다.
 
 노트북을 저장한 뒤, lab 을 설치한 환경(위의 `.venv`)을 켠 터미널에서, **그 노트북이 있는
 폴더**(`exercises/`)로 가서 채점합니다:
@@ -512,6 +536,8 @@ Colab 에서는 **파일 → 다운로드 → .ipynb 다운로드** 로 저장�
 
 
 _PACK_FILES = re.compile(r"README\.md|errata\.md|.*\.ipynb|.*\.whl|\.ipynb_checkpoints")
+_PACK_EXERCISE_FILES = re.compile(
+    "|".join([r".*\.ipynb", r"\.ipynb_checkpoints", *map(re.escape, SHARED_PAGES)]))
 
 
 def _is_pack(folder: Path) -> bool:
@@ -519,7 +545,7 @@ def _is_pack(folder: Path) -> bool:
     so that replacing it loses nothing else."""
     for entry in folder.iterdir():
         if entry.name == "exercises" and entry.is_dir() and not entry.is_symlink():
-            if not all(_PACK_FILES.fullmatch(e.name) for e in entry.iterdir()):
+            if not all(_PACK_EXERCISE_FILES.fullmatch(e.name) for e in entry.iterdir()):
                 return False
         elif not _PACK_FILES.fullmatch(entry.name):
             return False
@@ -558,10 +584,12 @@ def pack(out_dir, *, zip_path=None, src_dir=None, notebooks_dir=None, wheel=None
     source checkout, :func:`build_wheel`). ``zip_path``: also write a zip of the pack there.
 
     ``out_dir`` must be new, empty, or an earlier pack (only README.md, errata.md, notebooks,
-    wheels and ``exercises/`` with notebooks); it is replaced as a whole, once everything is
-    ready. Returns the written files (the pack's, sorted, then the zip). ``ValueError`` for a
-    folder that is refused, a notebook that cannot be released, no source checkout when one is
-    needed, or a failed wheel build; nothing is written then.
+    wheels and ``exercises/`` with notebooks and the shared pages); it is replaced as a whole,
+    once everything is ready. The exercises' shared pages (:data:`SHARED_PAGES`, from
+    ``src_dir``) go into ``exercises/`` beside them. Returns the written files (the pack's,
+    sorted, then the zip). ``ValueError`` for a folder that is refused, a notebook that cannot
+    be released, no source checkout when one is needed, or a failed wheel build; nothing is
+    written then.
     """
     out = Path(out_dir).resolve()
     zipped = Path(zip_path).resolve() if zip_path is not None else None
@@ -587,6 +615,7 @@ def pack(out_dir, *, zip_path=None, src_dir=None, notebooks_dir=None, wheel=None
         raise ValueError(f"not a wheel file: {str(wheel)!r}")
 
     exercises = _released(src)
+    pages = _shared_pages(src)
     lectures = []
     for path in sorted(notebooks.glob("0*.ipynb")):
         nb = clean_notebook(_read_notebook(path))
@@ -607,10 +636,13 @@ def pack(out_dir, *, zip_path=None, src_dir=None, notebooks_dir=None, wheel=None
             _write(staging / name, _notebook_bytes(_with_setup_cell(nb, built.name)))
         for name, nb in exercises:
             _write(staging / "exercises" / name, _notebook_bytes(_with_setup_cell(nb, built.name)))
+        for page in pages:
+            _write(staging / "exercises" / page.name, page.read_bytes())
         if errata.is_file():
             _write(staging / "errata.md", errata.read_bytes())
         readme = student_readme(built.name, [(n, _title(nb, n)) for n, nb in lectures],
-                                [(n, _title(nb, n)) for n, nb in exercises], errata.is_file())
+                                [(n, _title(nb, n)) for n, nb in exercises], errata.is_file(),
+                                rules=any(page.name == "RULES.md" for page in pages))
         _write(staging / "README.md", readme.encode("utf-8"))
         _swap_into_place(staging, out)
     except BaseException:

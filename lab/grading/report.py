@@ -11,6 +11,10 @@ a CSV or a results.json: control characters become visible escapes and the lengt
 a submission can neither drive the terminal (``ESC[8m`` hiding the total) nor forge a line of
 the class summary or the gradebook.
 
+Every text a student reads is a message of :mod:`lab.locale` (area ``report``), in the language
+in use (``--lang``, ``$LAB_LANG``; Korean by default). Columns are aligned by their width on a
+terminal (:func:`display_width`: a Hangul syllable takes two cells), not by ``len``.
+
 numpy is imported only by :func:`format_value`, and only for arrays, so the command line stays
 light.
 """
@@ -29,6 +33,8 @@ import unicodedata
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
+
+from lab.locale import say
 
 if TYPE_CHECKING:  # pragma: no cover
     from lab.grading.grader import CheckResult, GradeResult
@@ -113,6 +119,22 @@ def safe_name(path) -> str:
         except UnicodeEncodeError:  # not a name that came from the file system
             return safe_text(name)
     return safe_text(name.decode("utf-8", "backslashreplace"))
+
+
+def display_width(text: str) -> int:
+    """The cells ``text`` takes on a terminal: 2 for a wide or full-width character (Hangul,
+    CJK: ``unicodedata.east_asian_width`` W or F), 0 for a combining mark, else 1."""
+    width = 0
+    for ch in str(text):
+        if unicodedata.combining(ch):
+            continue
+        width += 2 if unicodedata.east_asian_width(ch) in "WF" else 1
+    return width
+
+
+def pad(text: str, width: int) -> str:
+    """``text`` left-justified to ``width`` terminal cells (see :func:`display_width`)."""
+    return text + " " * max(0, width - display_width(text))
 
 
 # ---------------------------------------------------------------------------- files
@@ -233,12 +255,12 @@ def format_value(x) -> str:
     if arr.ndim == 0:
         return _number(arr.item())
     if arr.size == 0:
-        return f"(empty array of shape {arr.shape})"
+        return say("report.empty_array", shape=arr.shape)
     if arr.size > MAX_ELEMENTS:
         finite = arr[np.isfinite(arr)] if arr.dtype.kind in "fc" else arr
-        span = (f", values from {_number(finite.min())} to {_number(finite.max())}"
+        span = (say("report.array_span", low=_number(finite.min()), high=_number(finite.max()))
                 if finite.size and arr.dtype.kind != "c" else "")
-        return f"(array of shape {arr.shape}{span})"
+        return say("report.array", shape=arr.shape, span=span)
     scale = float(np.max(np.abs(arr[np.isfinite(arr)]), initial=0.0))
     if arr.ndim == 1:
         items = ", ".join(_number(v, scale) for v in arr.tolist())
@@ -255,10 +277,12 @@ def _is_scalar(v) -> bool:
 
 
 def labelled(label: str, text: str, indent: str = "") -> str:
-    """``label`` followed by ``text``, later lines of ``text`` aligned under its first."""
+    """``label`` followed by ``text``, later lines of ``text`` aligned under its first (by
+    terminal width: a Korean label is as wide as it looks)."""
     head = f"{indent}{label} "
     lines = text.splitlines() or [""]
-    return "\n".join([head + lines[0]] + [" " * len(head) + line for line in lines[1:]])
+    return "\n".join([head + lines[0]] + [" " * display_width(head) + line
+                                          for line in lines[1:]])
 
 
 # ---------------------------------------------------------------------------- one submission
@@ -268,16 +292,24 @@ def _indent(text: str, prefix: str) -> str:
     return "\n".join(prefix + line if line else line for line in text.splitlines())
 
 
-def _dropped_lines(result: GradeResult) -> list[str]:
-    """The dropped statements, one safe line each, at most :data:`MAX_DROPPED_SHOWN`."""
-    if not result.dropped:
-        return []
-    shown = [f"  {safe_text(s)}" for s in result.dropped[:MAX_DROPPED_SHOWN]]
-    more = len(result.dropped) - len(shown)
+def _listed(items: Sequence[str]) -> list[str]:
+    shown = [f"  {safe_text(s)}" for s in items[:MAX_DROPPED_SHOWN]]
+    more = len(items) - len(shown)
     if more:
-        shown.append(f"  (and {more} more)")
-    return ["", "Not run by the grader (only imports, definitions and constants are kept):",
-            *shown]
+        shown.append(say("report.dropped_more", count=more))
+    return shown
+
+
+def _dropped_lines(result: GradeResult) -> list[str]:
+    """The imports left out (said once, with why), then the dropped statements; one safe line
+    each, at most :data:`MAX_DROPPED_SHOWN` of each."""
+    out = []
+    excluded = getattr(result, "excluded", ())
+    if excluded:
+        out += ["", say("report.excluded_head"), *_listed(excluded)]
+    if result.dropped:
+        out += ["", say("report.dropped_head"), *_listed(result.dropped)]
+    return out
 
 
 def _code(text: str) -> str:
@@ -287,7 +319,8 @@ def _code(text: str) -> str:
 
 def _functions(names: Sequence[str]) -> str:
     shown = [f"{safe_text(n, 60)}()" for n in names[:8]]
-    more = f" and {len(names) - len(shown)} more" if len(names) > len(shown) else ""
+    more = (say("report.functions_more", count=len(names) - len(shown))
+            if len(names) > len(shown) else "")
     return ", ".join(shown) + more
 
 
@@ -301,22 +334,32 @@ def broken_lines(result: GradeResult) -> list[str]:
     for b in broken:
         error = safe_text(b.reason) + (f": {_code(b.text)}" if b.text else "")
         if b.cell is None:
-            out.append(f"The file does not parse as Python, so nothing in it is graded: {error}")
-            unit = "the file"
+            out.append(say("report.broken_file", error=error))
+            unit = say("report.unit_file")
         else:
             if not out:
-                out.append(f"{'A cell does' if len(broken) == 1 else f'{len(broken)} cells do'}"
-                           f" not parse as Python. The grader skips such a cell whole, so "
-                           f"nothing in it is graded (cells are numbered from the top of the "
-                           f"notebook, markdown cells included):")
-            out.append(f"  {b.where}, the one that starts {_code(b.first_line)}: {error}")
-            unit = "this cell"
+                out.append(say("report.broken_one") if len(broken) == 1
+                           else say("report.broken_many", count=len(broken)))
+            out.append(say("report.broken_cell", where=b.where, first=_code(b.first_line),
+                           error=error))
+            unit = say("report.unit_cell")
         if b.missing:
-            out.append(f"    so the submission has no {_functions(b.missing)}: fix {unit} first")
+            out.append(say("report.broken_missing", functions=_functions(b.missing), unit=unit))
     return out
 
 
-_MISSING = re.compile(r"defines no function ([^\W\d]\w*)\(\)")
+def _missing_pattern() -> re.Pattern:
+    """The plugin's "the submission defines no function f()" in every language, f captured."""
+    from lab.locale import LANGS
+
+    parts = []
+    for lang in LANGS:
+        head, _, tail = say("report.missing", lang=lang, func="\0").partition("\0")
+        parts.append(re.escape(head) + r"([^\W\d]\w*)" + re.escape(tail))
+    return re.compile("|".join(f"(?:{p})" for p in parts))
+
+
+_MISSING = _missing_pattern()
 
 
 def _cause(result: GradeResult, output: str) -> str:
@@ -326,25 +369,26 @@ def _cause(result: GradeResult, output: str) -> str:
     if not broken or not output:
         return output
     notes = []
-    for name in dict.fromkeys(_MISSING.findall(output)):
+    found = (next(g for g in m.groups() if g) for m in _MISSING.finditer(output))
+    for name in dict.fromkeys(found):
         for b in broken:
             if name in b.missing:
-                notes.append(f"{name}() is in {b.where}, which does not parse (see the top of "
-                             f"this feedback).")
+                notes.append(say("report.cause", name=name, where=b.where))
                 break
     return output + ("\n" + "\n".join(notes) if notes else "")
 
 
 def _selection_lines(result: GradeResult) -> list[str]:
     selection = getattr(result, "selection", "")
-    return [f"Graded: {safe_text(selection, BLOCK_CHARS)}"] if selection else []
+    return [say("report.graded", selection=safe_text(selection, BLOCK_CHARS))] if selection \
+        else []
 
 
 def _error_lines(result: GradeResult) -> list[str]:
     if not result.error:
         return []
     error = safe_text(result.error, BLOCK_CHARS, lines=True)
-    return ["", _indent(f"Grading did not finish: {error}", "  ")]
+    return ["", _indent(say("report.not_finished", error=error), "  ")]
 
 
 def format_report(result: GradeResult) -> str:
@@ -358,32 +402,35 @@ def format_report(result: GradeResult) -> str:
     student-derived text in it has been through :func:`safe_text`.
     """
     broken = broken_lines(result)
-    out = [f"Grading {safe_name(result.submission)}", *(["", *broken, ""] if broken else []),
+    out = [say("report.grading", name=safe_name(result.submission)),
+           *(["", *broken, ""] if broken else []),
            *_isolation_lines(result), *_selection_lines(result), *_error_lines(result)]
     by_exercise: dict[int, list[CheckResult]] = {}
     for check in result.checks:
         by_exercise.setdefault(check.exercise, []).append(check)
-    names = {id(c): safe_text(c.name) + (" (hidden)" if c.hidden else "") for c in result.checks}
-    width = max(map(len, names.values()), default=0)
+    names = {id(c): safe_text(c.name) + (say("report.hidden") if c.hidden else "")
+             for c in result.checks}
+    width = max(map(display_width, names.values()), default=0)
     for ex in sorted(by_exercise):
         checks = by_exercise[ex]
         got = sum(c.score for c in checks)
         top = sum(c.points for c in checks)
-        out += ["", f"Exercise {ex}  ({format_points(got)}/{format_points(top)})"]
+        out += ["", say("report.exercise", n=ex, got=format_points(got),
+                        top=format_points(top))]
         for c in checks:
             mark = "✓" if c.passed else "✗"
-            out.append(f"  {mark} {names[id(c)].ljust(width)}  {format_points(c.score):>5}"
+            out.append(f"  {mark} {pad(names[id(c)], width)}  {format_points(c.score):>5}"
                        f"/{format_points(c.points)}")
             if c.hidden:
                 if not c.passed:
-                    out.append("      (a hidden check: its details are shown once the grades "
-                               "are published)")
+                    out.append("      " + say("report.hidden_note"))
             elif not c.passed and c.output:
                 out.append(_indent(safe_text(_cause(result, c.output), BLOCK_CHARS, lines=True),
                                    "      "))
     out += _dropped_lines(result)
-    out += ["", f"Total: {format_points(result.score)}/{format_points(result.max_score)}"
-            + ("  — full marks" if result.full_marks else "")]
+    out += ["", say("report.total", score=format_points(result.score),
+                    top=format_points(result.max_score))
+            + (say("report.full_marks") if result.full_marks else "")]
     return "\n".join(out)
 
 
@@ -393,17 +440,18 @@ def _isolation_lines(result: GradeResult) -> list[str]:
     if probe is None:
         return []
     if probe.isolated:
-        return [f"Sandbox: {probe.summary()}"]
-    return [f"WARNING: this run is not isolated, so it is not an official grade: "
-            f"{probe.summary()}"]
+        return [say("report.sandbox", summary=probe.summary())]
+    return [say("report.not_isolated", summary=probe.summary())]
 
 
 def submission_summary(result: GradeResult) -> str:
     """Gradescope's top-level ``output``: the file, the cells that do not parse, the total, the
     sandbox's verdict, the exercises graded and why, any error, dropped statements."""
     broken = broken_lines(result)
-    lines = [f"Graded file: {safe_name(result.submission)}", *([*broken, ""] if broken else []),
-             f"Score: {format_points(result.score)}/{format_points(result.max_score)}"]
+    lines = [say("report.graded_file", name=safe_name(result.submission)),
+             *([*broken, ""] if broken else []),
+             say("report.score", score=format_points(result.score),
+                 top=format_points(result.max_score))]
     return "\n".join(lines + _isolation_lines(result) + _selection_lines(result)
                      + _error_lines(result) + _dropped_lines(result))
 
@@ -419,12 +467,12 @@ def gradescope_results(result: GradeResult) -> dict:
     active), when one was made.
     """
     tests = [{
-        "name": f"Exercise {c.exercise}: {safe_text(c.name)}",
+        "name": say("report.test_name", n=c.exercise, name=safe_text(c.name)),
         "score": round(c.score, 4),
         "max_score": round(c.points, 4),
         "status": c.status,
-        "output": safe_text(_cause(result, c.output) if not c.passed else (c.output or "Passed."),
-                            BLOCK_CHARS, lines=True),
+        "output": safe_text(_cause(result, c.output) if not c.passed
+                            else (c.output or say("report.passed")), BLOCK_CHARS, lines=True),
         "visibility": c.visibility,
     } for c in result.checks]
     data = {
@@ -509,32 +557,45 @@ def exercises_of(results: Iterable[GradeResult]) -> list[int]:
     return sorted({c.exercise for r in results for c in r.checks})
 
 
-def status_of(result: GradeResult) -> str:
-    if result.error:
-        return "error"
-    return "full marks" if result.full_marks else "partial"
+#: The gradebook's status column: fixed codes (a spreadsheet filters on them), in every language.
+STATUS_CODES = ("error", "full marks", "partial")
+
+
+def status_of(result: GradeResult, code: bool = False) -> str:
+    """``error``, ``full marks`` or ``partial``: in the language in use, or as the gradebook's
+    fixed code (``code=True``, :data:`STATUS_CODES`)."""
+    which = 0 if result.error else 1 if result.full_marks else 2
+    if code:
+        return STATUS_CODES[which]
+    return say(("report.status_error", "report.status_full", "report.status_partial")[which])
 
 
 def notes_of(result: GradeResult) -> str:
     notes = []
     broken = getattr(result, "broken", ())
     if broken:
-        notes.append(safe_text(f"{', '.join(b.where for b in broken[:5])} "
-                               f"{'does' if len(broken) == 1 else 'do'} not parse"))
+        where = ", ".join(b.where for b in broken[:5])
+        notes.append(safe_text(say("report.note_broken_one" if len(broken) == 1
+                                   else "report.note_broken_many", where=where)))
     if result.error:
-        first = result.error.strip().splitlines()[0] if result.error.strip() else "error"
+        first = (result.error.strip().splitlines()[0] if result.error.strip()
+                 else say("report.status_error"))
         notes.append(safe_text(first))
     failed = [c.name for c in result.checks if not c.passed]
     if failed and not result.error:
-        notes.append(f"{len(failed)} check(s) lost points")
+        notes.append(say("report.note_lost", count=len(failed)))
     if result.dropped:
-        notes.append(f"{len(result.dropped)} statement(s) dropped")
+        notes.append(say("report.note_dropped", count=len(result.dropped)))
+    excluded = getattr(result, "excluded", ())
+    if excluded:
+        notes.append(say("report.note_excluded", count=len(excluded)))
     return "; ".join(notes)
 
 
 def gradebook_csv(results: Sequence[GradeResult]) -> str:
-    """The class's gradebook as CSV: student, total, max, one column per exercise, status,
-    notes; one row per submission, in the order given (names and notes one safe line each). An
+    """The class's gradebook as CSV: student, total, max, one column per exercise, status (a
+    fixed English code, :data:`STATUS_CODES`), notes (in the language in use); one row per
+    submission, in the order given (names and notes one safe line each). An
     exercise a submission was not graded on (it is for another one) is an empty cell."""
     paths = [r.submission for r in results]
     exercises = exercises_of(results)
@@ -548,7 +609,7 @@ def gradebook_csv(results: Sequence[GradeResult]) -> str:
                if n in graded or not r.checks else "" for n in exercises}
         w.writerow([safe_name(student_name(r.submission, paths)), format_points(r.score),
                     format_points(r.max_score if r.checks else max_score),
-                    *(per[n] for n in exercises), status_of(r), notes_of(r)])
+                    *(per[n] for n in exercises), status_of(r, code=True), notes_of(r)])
     return buf.getvalue()
 
 
@@ -557,29 +618,28 @@ def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: i
     maximum, else in percent of each file's own maximum: files for different exercises)."""
     paths = [r.submission for r in results]
     names = [safe_name(student_name(r.submission, paths)) for r in results]
-    width = max((len(n) for n in names), default=7)
+    width = max((display_width(n) for n in names), default=7)
     lines = []
     for name, r in zip(names, results, strict=True):
         score = f"{format_points(r.score)}/{format_points(r.max_score)}"
         note = notes_of(r)
-        lines.append(f"  {name.ljust(width)}  {score:>9}  {status_of(r)}"
+        lines.append(f"  {pad(name, width)}  {score:>9}  {status_of(r)}"
                      + (f" ({note})" if note else ""))
     graded = [r for r in results if not r.error]
     scores = [r.score for r in graded]
     top = max((r.max_score for r in results), default=0.0)
-    head = f"Graded {len(results)} submission(s) in {seconds:.1f} s ({jobs} job(s))"
+    head = say("report.class_head", count=len(results), seconds=f"{seconds:.1f}", jobs=jobs)
     if scores and len({r.max_score for r in graded}) > 1:  # files for different exercises
         shares = [100 * r.score / r.max_score if r.max_score else 0.0 for r in graded]
-        head += (f": mean {format_points(statistics.fmean(shares))}% of each file's maximum "
-                 f"(they were graded on different exercises), median "
-                 f"{format_points(statistics.median(shares))}%, "
-                 f"{sum(r.full_marks for r in graded)} with full marks")
+        head += say("report.class_shares", mean=format_points(statistics.fmean(shares)),
+                    median=format_points(statistics.median(shares)),
+                    full=sum(r.full_marks for r in graded))
     elif scores:
-        head += (f": mean {format_points(statistics.fmean(scores))}/{format_points(top)}, "
-                 f"median {format_points(statistics.median(scores))}, "
-                 f"{sum(r.full_marks for r in graded)} with full marks")
+        head += say("report.class_points", mean=format_points(statistics.fmean(scores)),
+                    top=format_points(top), median=format_points(statistics.median(scores)),
+                    full=sum(r.full_marks for r in graded))
     errors = len(results) - len(graded)
     if errors:
-        head += f", {errors} could not be graded"
+        head += say("report.class_errors", count=errors)
     sandbox = _isolation_lines(results[0]) if results else []
     return "\n".join([head + ".", *sandbox, *lines])

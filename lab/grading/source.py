@@ -5,8 +5,13 @@ constants they need, and everything the student ran while working (``%matplotlib
 ``!pip install``, ``print(rot_x(0.1))``, a plot, a cell that no longer parses). The grader needs
 only the first kind. :func:`load_submission` keeps, at the top level of each code cell,
 
-- ``import`` and ``from ... import`` statements (``from __future__`` imports are moved to the
-  top of the re-emitted module, where Python requires them);
+- ``import`` and ``from ... import`` statements of the student runtime's modules: the standard
+  library and numpy (``from __future__`` imports are moved to the top of the re-emitted module,
+  where Python requires them). An import of anything else (``import lab``, ``from lab.rotations
+  import rot_x``, ``import mujoco``, ``matplotlib``, ``ipywidgets``, ``IPython``: the
+  notebook's self-checks) is not there when grading; it is left out and listed in
+  :attr:`Submission.excluded` (the report says once why), so that it does not make the import
+  of the whole submission fail;
 - ``def``, ``async def`` and ``class`` statements;
 - constant assignments: ``=`` or annotated assignments to plain names (or tuples of names) whose
   value contains no call, comprehension, lambda, ``await``, ``yield`` or ``:=`` (``L = 0.4``,
@@ -30,6 +35,11 @@ A notebook may record the exercise it is for in its metadata, as ``release`` wri
 ``metadata["kinematics_lab"] = {"exercise": N}`` (or a list of numbers);
 :attr:`Submission.exercises` holds it (None when there is none, or for a ``.py``), and
 :attr:`Submission.exercises_note` says why a record that is not a number was ignored.
+
+Every message is a key of :mod:`lab.locale` (area ``source``): the parsing process, which
+imports nothing but the standard library, sends keys and fields; :func:`load_submission`
+renders them in the language in use (``dropped``, ``excluded``, a :class:`BrokenCell`'s
+``reason``, ``exercises_note`` and the ``ValueError`` messages are text in that language).
 
 This is hygiene and feedback, **not a security boundary**: decorators, default argument values
 and class bodies still run when the kept code is imported. Untrusted code is only ever run by
@@ -60,7 +70,8 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 __all__ = ["AST_LOCK", "MAX_BYTES", "MAX_CODE_CHARS", "MAX_DEPTH", "METADATA_KEY",
-           "BrokenCell", "Submission", "check_submission_file", "load_submission"]
+           "RUNTIME_MODULES", "BrokenCell", "Submission", "check_submission_file",
+           "load_submission"]
 
 #: The largest submission file read (a notebook's outputs included).
 MAX_BYTES = 4 * 1024 * 1024
@@ -85,6 +96,9 @@ METADATA_KEY = "kinematics_lab"
 MAX_RECORDED = 32
 #: The most function names guessed from one cell that does not parse.
 MAX_GUESSED = 50
+#: The top-level modules beyond the standard library that the student's process can import
+#: (the student runtime: :mod:`lab.grading.sandbox`); an import of any other module is left out.
+RUNTIME_MODULES = frozenset({"numpy"})
 
 # Cell magics whose body is Python that IPython runs in the user namespace: the body is kept.
 _PYTHON_CELL_MAGICS = frozenset({"time", "capture", "prun"})
@@ -110,6 +124,38 @@ _NOT_CONSTANT = (
 _DEFINITIONS = (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)
 
 
+# ---------------------------------------------------------------------------- messages
+# The parsing process cannot import lab.locale (it runs with the standard library only): it
+# sends {"key": …, "fields": {…}} (a field may be such a message too), rendered by the parent.
+
+
+def _msg(key: str, /, **fields) -> dict:
+    return {"key": key, "fields": fields}
+
+
+def _render(message) -> str:
+    """A message of :func:`_msg` as text in the language in use (a str stays as it is)."""
+    if not isinstance(message, dict) or "key" not in message:
+        return str(message)
+    fields = {k: _render(v) for k, v in message.get("fields", {}).items()}
+    try:
+        from lab.locale import say
+    except ImportError:  # the parsing process: never shown, the parent renders the message
+        return f"{message['key']} {fields}"
+    return say(message["key"], **fields)
+
+
+class _Failure(ValueError):
+    """A ``ValueError`` whose text is a :mod:`lab.locale` message (rendered when shown)."""
+
+    def __init__(self, key: str, /, **fields):
+        self.message = _msg(key, **fields)
+        super().__init__(key)
+
+    def __str__(self) -> str:
+        return _render(self.message)
+
+
 @dataclass(frozen=True)
 class BrokenCell:
     """A notebook cell (or a whole ``.py``: ``cell`` None) that Python cannot parse.
@@ -133,8 +179,9 @@ class BrokenCell:
 
     @property
     def where(self) -> str:
-        """``"cell 8"``, or ``"the file"`` for a ``.py``."""
-        return f"cell {self.cell}" if self.cell is not None else "the file"
+        """``"cell 8"``, or ``"the file"`` for a ``.py`` (in the language in use)."""
+        return _render(_msg("report.source.cell", cell=self.cell) if self.cell is not None
+                       else _msg("report.source.the_file"))
 
 
 @dataclass(frozen=True)
@@ -146,7 +193,9 @@ class Submission:
     first definition), ``dropped`` one human-readable line per thing left out, e.g.
     ``"cell 3, line 2: %matplotlib inline (a magic)"``; ``broken`` the cells that do not parse
     (also listed in ``dropped``); ``exercises`` the exercises the notebook's metadata records
-    (sorted, or None), ``exercises_note`` why a record was ignored (or None).
+    (sorted, or None), ``exercises_note`` why a record was ignored (or None); ``excluded``
+    the imports left out because the student runtime has no such module (``"cell 2, line 1:
+    import lab"``), ``excluded_names`` the names they would have bound (``lab``, ``rot_x``).
     """
 
     path: Path
@@ -156,6 +205,8 @@ class Submission:
     broken: tuple[BrokenCell, ...] = ()
     exercises: tuple[int, ...] | None = None
     exercises_note: str | None = None
+    excluded: tuple[str, ...] = ()
+    excluded_names: tuple[str, ...] = ()
 
 
 def load_submission(path: str | Path) -> Submission:
@@ -176,19 +227,20 @@ def load_submission(path: str | Path) -> Submission:
                               stdin=subprocess.DEVNULL, capture_output=True,
                               timeout=PARSE_LIMITS["seconds"])
     except subprocess.TimeoutExpired:
-        raise ValueError(f"{path.name} took more than {PARSE_LIMITS['seconds']} s to parse; "
-                         f"the grader gives up on it") from None
+        raise _Failure("report.source.parse_timeout", name=path.name,
+                       seconds=PARSE_LIMITS["seconds"]) from None
     try:
         reply = json.loads(proc.stdout)
         if reply.get("ok") is True:
             return _submission_from_json(path, reply["submission"])
-        message = str(reply["error"])
+        message = _render(reply["error"])
     except (ValueError, KeyError, TypeError, AttributeError):
-        status = (f"signal {-proc.returncode}" if proc.returncode < 0
-                  else f"exit status {proc.returncode}")
-        message = (f"{path.name} could not be parsed within the grader's limits "
-                   f"({PARSE_LIMITS['memory_bytes'] >> 20} MB, {PARSE_LIMITS['seconds']} s; "
-                   f"the parser ended with {status})")
+        status = (_msg("report.source.status_signal", signal=-proc.returncode)
+                  if proc.returncode < 0
+                  else _msg("report.source.status_exit", code=proc.returncode))
+        message = _render(_msg("report.source.parse_limits", name=path.name,
+                               mb=PARSE_LIMITS["memory_bytes"] >> 20,
+                               seconds=PARSE_LIMITS["seconds"], status=status))
     raise ValueError(message)
 
 
@@ -200,18 +252,24 @@ _THIS_FILE = os.path.abspath(__file__)
 def _submission_to_json(sub: Submission) -> dict:
     return {"source": sub.source, "functions": list(sub.functions), "dropped": list(sub.dropped),
             "broken": [asdict(b) for b in sub.broken], "exercises": sub.exercises,
-            "exercises_note": sub.exercises_note}
+            "exercises_note": sub.exercises_note, "excluded": list(sub.excluded),
+            "excluded_names": list(sub.excluded_names)}
 
 
 def _submission_from_json(path: Path, data: dict) -> Submission:
-    broken = tuple(BrokenCell(**{k: tuple(v) if isinstance(v, list) else v
+    """The parsing process's reply as a :class:`Submission`, its messages rendered."""
+    broken = tuple(BrokenCell(**{k: _render(v) if k == "reason" else
+                                 tuple(v) if isinstance(v, list) else v
                                  for k, v in b.items()}) for b in data["broken"])
     exercises = data["exercises"]
+    note = data["exercises_note"]
     return Submission(path=path, source=str(data["source"]),
                       functions=tuple(map(str, data["functions"])),
-                      dropped=tuple(map(str, data["dropped"])), broken=broken,
+                      dropped=tuple(map(_render, data["dropped"])), broken=broken,
                       exercises=None if exercises is None else tuple(map(int, exercises)),
-                      exercises_note=data["exercises_note"])
+                      exercises_note=None if note is None else _render(note),
+                      excluded=tuple(map(_render, data.get("excluded", ()))),
+                      excluded_names=tuple(map(str, data.get("excluded_names", ()))))
 
 
 def _parse_in_this_process(argv: list[str]) -> int:
@@ -229,11 +287,13 @@ def _parse_in_this_process(argv: list[str]) -> int:
     resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
     try:
         reply = {"ok": True, "submission": _submission_to_json(_load(Path(argv[1])))}
+    except _Failure as exc:
+        reply = {"ok": False, "error": exc.message}
     except ValueError as exc:
         reply = {"ok": False, "error": str(exc)}
     except (MemoryError, RecursionError):
-        reply = {"ok": False, "error": f"{Path(argv[1]).name} is too large or nested too "
-                                       f"deeply for the grader to parse"}
+        reply = {"ok": False, "error": _msg("report.source.too_large_to_parse",
+                                            name=Path(argv[1]).name)}
     sys.stdout.write(json.dumps(reply))
     return 0
 
@@ -250,20 +310,34 @@ def _load(path: Path) -> Submission:
         units = [(None, text)]
     code_chars = sum(len(code) for _, code in units)
     if code_chars > MAX_CODE_CHARS:
-        raise ValueError(f"{path.name} holds {code_chars} characters of code; the grader parses "
-                         f"at most {MAX_CODE_CHARS}")
+        raise _Failure("report.source.too_much_code", name=path.name, chars=code_chars,
+                       limit=MAX_CODE_CHARS)
     future: list[ast.stmt] = []
     kept: list[ast.stmt] = []
-    dropped: list[str] = []
+    dropped: list = []
     broken: list[BrokenCell] = []
+    excluded: list = []
+    excluded_names: list[str] = []
     for cell, code in units:
         try:
             nodes = _parse_unit(cell, code, dropped, broken)
         except _Unparsable as exc:
-            raise ValueError(f"{path.name} cannot be graded: {exc.reason}") from None
-        for node in nodes:
+            raise _Failure("report.source.cannot_be_graded", name=path.name, reason=exc.reason) \
+                from None
+        for node, line in nodes:
             if isinstance(node, ast.ImportFrom) and node.module == "__future__":
                 future.append(node)
+            elif isinstance(node, ast.Import | ast.ImportFrom) and _outside_runtime(node):
+                excluded.append(_msg("report.source.dropped", where=_where(cell, node.lineno),
+                                     text=_snippet(line)))
+                inside = [alias for alias in node.names if isinstance(node, ast.Import)
+                          and not _outside_runtime(ast.Import(names=[alias]))]
+                if inside:  # import os, lab: os is kept
+                    kept.append(ast.copy_location(ast.Import(names=inside), node))
+                left_out = ast.Import(names=[a for a in node.names if a not in inside]) \
+                    if inside else node
+                excluded_names.extend(n for n in _bound_names(left_out)
+                                      if n not in excluded_names)
             else:
                 kept.append(node)
 
@@ -280,12 +354,33 @@ def _load(path: Path) -> Submission:
     return Submission(
         path=path, source=source, functions=tuple(functions), dropped=tuple(dropped),
         broken=tuple(broken), exercises=exercises, exercises_note=note,
+        excluded=tuple(excluded), excluded_names=tuple(excluded_names),
     )
 
 
+def _outside_runtime(node: ast.Import | ast.ImportFrom) -> bool:
+    """Whether the import names a module the student's process does not have: anything but the
+    standard library and :data:`RUNTIME_MODULES` (a relative import too: a submission is one
+    module, not a package)."""
+    if isinstance(node, ast.ImportFrom):
+        if node.level or not node.module:
+            return True
+        modules = [node.module]
+    else:
+        modules = [alias.name for alias in node.names]
+    return any(m.split(".")[0] not in sys.stdlib_module_names
+               and m.split(".")[0] not in RUNTIME_MODULES for m in modules)
+
+
+def _bound_names(node: ast.Import | ast.ImportFrom) -> list[str]:
+    """The names an import binds (``import a.b`` binds ``a``; ``from m import *`` none)."""
+    if isinstance(node, ast.Import):
+        return [alias.asname or alias.name.split(".")[0] for alias in node.names]
+    return [alias.asname or alias.name for alias in node.names if alias.name != "*"]
+
+
 def _link_error(path: Path) -> ValueError:
-    return ValueError(f"the submission {path} is a symbolic link; the grader reads only the "
-                      f"file itself, not a link")
+    return _Failure("report.source.link", path=str(path))
 
 
 def check_submission_file(path: Path) -> None:
@@ -296,19 +391,16 @@ def check_submission_file(path: Path) -> None:
     try:
         info = os.lstat(path)
     except FileNotFoundError:
-        raise ValueError(f"no such submission: {path}") from None
+        raise _Failure("report.source.no_such", path=str(path)) from None
     except OSError as exc:
-        raise ValueError(f"cannot read the submission {path}: {exc.strerror}") from None
+        raise _Failure("report.source.cannot_read", path=str(path), why=exc.strerror) from None
     if stat.S_ISLNK(info.st_mode):
         raise _link_error(path)
     if not stat.S_ISREG(info.st_mode):
-        raise ValueError(f"the submission is not a file: {path}")
+        raise _Failure("report.source.not_a_file", path=str(path))
     if path.suffix.lower() not in (".ipynb", ".py"):
-        shown = repr(path.suffix) if path.suffix else "no suffix"
-        raise ValueError(
-            f"cannot grade {path.name}: a submission is a .ipynb notebook or a .py file, "
-            f"not {shown}"
-        )
+        shown = repr(path.suffix) if path.suffix else _msg("report.source.no_suffix")
+        raise _Failure("report.source.bad_suffix", name=path.name, suffix=shown)
 
 
 def _read(path: Path, suffix: str) -> str:
@@ -320,21 +412,21 @@ def _read(path: Path, suffix: str) -> str:
     except OSError as exc:
         if exc.errno == errno.ELOOP:
             raise _link_error(path) from None
-        raise ValueError(f"cannot read the submission {path}: {exc.strerror}") from None
+        raise _Failure("report.source.cannot_read", path=str(path), why=exc.strerror) from None
     with os.fdopen(fd, "rb") as f:
         info = os.fstat(f.fileno())
         if not stat.S_ISREG(info.st_mode):
-            raise ValueError(f"the submission is not a file: {path}")
+            raise _Failure("report.source.not_a_file", path=str(path))
         data = f.read(MAX_BYTES + 1) if info.st_size <= MAX_BYTES else b""
         size = max(len(data), info.st_size)  # a file that grows while read is caught too
     if size > MAX_BYTES:
-        hint = " (clear the notebook's outputs and save it again)" if suffix == ".ipynb" else ""
-        raise ValueError(f"{path.name} is {size} bytes; the grader reads submissions of at most "
-                         f"{MAX_BYTES} bytes (4 MB){hint}")
+        hint = _msg("report.source.clear_outputs") if suffix == ".ipynb" else ""
+        raise _Failure("report.source.too_large", name=path.name, size=size, limit=MAX_BYTES,
+                       hint=hint)
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise ValueError(f"{path.name} is not UTF-8 text: {exc}") from None
+        raise _Failure("report.source.not_utf8", name=path.name, detail=str(exc)) from None
 
 
 def _notebook(path: Path, text: str) -> dict:
@@ -342,16 +434,14 @@ def _notebook(path: Path, text: str) -> dict:
     try:
         nb = json.loads(text)
     except RecursionError:
-        raise ValueError(f"{path.name} is not a notebook the grader can read: its JSON is "
-                         f"nested too deeply") from None
+        raise _Failure("report.source.json_deep", name=path.name) from None
     except MemoryError:
-        raise ValueError(f"{path.name} is not a notebook the grader can read: its JSON needs "
-                         f"too much memory") from None
+        raise _Failure("report.source.json_memory", name=path.name) from None
     except ValueError as exc:  # JSONDecodeError, and a number with too many digits
-        raise ValueError(f"{path.name} is not a notebook (invalid JSON: {exc})") from None
+        raise _Failure("report.source.invalid_json", name=path.name, detail=str(exc)) from None
     cells = nb.get("cells") if isinstance(nb, dict) else None
     if not isinstance(cells, list):
-        raise ValueError(f"{path.name} is not an nbformat 4 notebook (no list of cells)")
+        raise _Failure("report.source.no_cells", name=path.name)
     return nb
 
 
@@ -373,8 +463,7 @@ def _recorded_exercises(nb: dict) -> tuple[tuple[int, ...] | None, str | None]:
     numbers = [_exercise_number(v) for v in values]
     if all(n is not None for n in numbers):
         return tuple(sorted(set(numbers))), None
-    return None, (f'its metadata "{METADATA_KEY}" records no exercise number (expected '
-                  f'{{"exercise": N}})')
+    return None, _msg("report.source.no_exercise_record", metadata=METADATA_KEY)
 
 
 def _notebook_cells(path: Path, nb: dict) -> list[tuple[int, str]]:
@@ -392,13 +481,15 @@ def _notebook_cells(path: Path, nb: dict) -> list[tuple[int, str]]:
     return out
 
 
-def _where(cell: int | None, line: int | None) -> str:
-    parts = []
+def _where(cell: int | None, line: int | None) -> dict | str:
+    """``cell 3, line 2``, ``cell 3`` or ``line 2`` (a message)."""
+    if cell is not None and line is not None:
+        return _msg("report.source.cell_line", cell=cell, line=line)
     if cell is not None:
-        parts.append(f"cell {cell}")
+        return _msg("report.source.cell", cell=cell)
     if line is not None:
-        parts.append(f"line {line}")
-    return ", ".join(parts)
+        return _msg("report.source.line", line=line)
+    return ""
 
 
 def _snippet(text: str) -> str:
@@ -424,7 +515,7 @@ class _Unparsable(Exception):
     """A cell Python cannot parse: ``reason`` says why; ``syntax`` when it is a syntax error
     (which blanking magics may cure); ``lineno`` and ``text``: where, when known."""
 
-    def __init__(self, reason: str, syntax: bool, lineno: int | None = None, text: str = ""):
+    def __init__(self, reason, syntax: bool, lineno: int | None = None, text: str = ""):
         super().__init__(reason)
         self.reason, self.syntax, self.lineno, self.text = reason, syntax, lineno, text
 
@@ -436,14 +527,15 @@ def _parse(code: str) -> ast.Module:
         return ast.parse(code)
     except SyntaxError as exc:
         msg = exc.msg or "invalid syntax"
-        at = f" at line {exc.lineno}" if exc.lineno else ""
         text = _snippet(exc.text) if isinstance(exc.text, str) else ""
-        raise _Unparsable(f"{type(exc).__name__}: {msg}{at}", syntax=True,
-                          lineno=exc.lineno or None, text=text) from None
+        reason = (_msg("report.source.syntax_at", kind=type(exc).__name__, msg=msg, line=exc.lineno)
+                  if exc.lineno else _msg("report.source.syntax", kind=type(exc).__name__, msg=msg))
+        raise _Unparsable(reason, syntax=True, lineno=exc.lineno or None, text=text) from None
     except (RecursionError, MemoryError):
-        raise _Unparsable("nested too deeply for Python's parser", syntax=False) from None
+        raise _Unparsable(_msg("report.source.parser_deep"), syntax=False) from None
     except ValueError as exc:  # a null byte, in some Python versions
-        raise _Unparsable(f"cannot be parsed: {exc}", syntax=False) from None
+        raise _Unparsable(_msg("report.source.cannot_parse", detail=str(exc)),
+                          syntax=False) from None
 
 
 def _depth_over(node: ast.AST, limit: int) -> bool:
@@ -457,16 +549,16 @@ def _depth_over(node: ast.AST, limit: int) -> bool:
     return False
 
 
-def _unemittable(node: ast.stmt) -> str | None:
-    """Why the kept ``node`` cannot be re-emitted as source, or None."""
+def _unemittable(node: ast.stmt) -> dict | None:
+    """Why the kept ``node`` cannot be re-emitted as source (a message), or None."""
     if _depth_over(node, MAX_DEPTH):
-        return f"nested more than {MAX_DEPTH} levels deep, the grader's limit"
+        return _msg("report.source.why_depth", limit=MAX_DEPTH)
     try:
         ast.unparse(node)
     except (RecursionError, MemoryError):  # pragma: no cover - the depth limit comes first
-        return "nested too deeply for the grader"
+        return _msg("report.source.why_deep")
     except ValueError:  # an integer beyond sys.get_int_max_str_digits()
-        return "a number too long for the grader to write out"
+        return _msg("report.source.why_long_number")
     return None
 
 
@@ -484,35 +576,42 @@ def _guess_defines(code: str) -> tuple[str, ...]:
     return tuple(names)
 
 
-def _skip(cell: int | None, exc: _Unparsable, dropped: list[str], broken: list[BrokenCell],
-          original: str) -> list[ast.stmt]:
+def _skip(cell: int | None, exc: _Unparsable, dropped: list, broken: list[BrokenCell],
+          original: str) -> list:
     """Record a cell that does not parse as dropped and broken (``original``: its code as
     written); nothing of it is kept. A whole .py that the grader cannot parse for its own
     limits (not a syntax error) is the file's error: the :class:`_Unparsable` goes on to
     :func:`load_submission`."""
     if cell is None and not exc.syntax:
         raise exc
-    head = f"{_where(cell, None)}: " if cell is not None else ""
-    dropped.append(f"{head}{exc.reason} ({'cell' if cell is not None else 'file'} skipped)")
+    dropped.append(_msg("report.source.skipped_cell", where=_where(cell, None), reason=exc.reason)
+                   if cell is not None else _msg("report.source.skipped_file", reason=exc.reason))
     broken.append(BrokenCell(cell=cell, first_line=_snippet(original), reason=exc.reason,
                              line=exc.lineno, text=exc.text,
                              defines=_guess_defines(original)))
     return []
 
 
-def _parse_unit(cell: int | None, code: str, dropped: list[str],
-                broken: list[BrokenCell]) -> list[ast.stmt]:
-    """Parse one cell (or a whole .py); return its kept top-level nodes, record the rest."""
+def _dropped(where, text: str, why) -> dict:
+    return _msg("report.source.dropped_why", where=where, text=text, why=why)
+
+
+def _parse_unit(cell: int | None, code: str, dropped: list,
+                broken: list[BrokenCell]) -> list[tuple[ast.stmt, str]]:
+    """Parse one cell (or a whole .py); return its kept top-level nodes (each with its first
+    line), record the rest."""
     original = code
     lines = code.splitlines()
-    unit = "cell" if cell is not None else "file"
     if lines and lines[0].lstrip().startswith("%%"):
         magic = lines[0].strip()
         name = magic[2:].split()[0] if len(magic) > 2 else ""
         if name not in _PYTHON_CELL_MAGICS:
-            dropped.append(f"{_where(cell, 1)}: {_snippet(magic)} (a cell magic; {unit} skipped)")
+            why = _msg("report.source.why_cell_magic_cell" if cell is not None
+                       else "report.source.why_cell_magic_file")
+            dropped.append(_dropped(_where(cell, 1), _snippet(magic), why))
             return []
-        dropped.append(f"{_where(cell, 1)}: {_snippet(magic)} (a cell magic; its body is kept)")
+        dropped.append(_dropped(_where(cell, 1), _snippet(magic),
+                                _msg("report.source.why_cell_magic_kept")))
         lines[0] = ""
         code = "\n".join(lines)
 
@@ -528,13 +627,14 @@ def _parse_unit(cell: int | None, code: str, dropped: list[str],
         for n, line in enumerate(lines, start=1):
             reason = None
             if _MAGIC_LINE.match(line):
-                reason = "a shell command" if line.lstrip().startswith("!") else "a magic"
+                reason = ("report.source.why_shell" if line.lstrip().startswith("!")
+                          else "report.source.why_magic")
             elif _ASSIGN_MAGIC.match(line):
-                reason = "a magic"
+                reason = "report.source.why_magic"
             elif _HELP_LINE.match(line):
-                reason = "a help request"
+                reason = "report.source.why_help"
             if reason:
-                dropped.append(f"{_where(cell, n)}: {_snippet(line)} ({reason})")
+                dropped.append(_dropped(_where(cell, n), _snippet(line), _msg(reason)))
                 blanked.append("")
             else:
                 blanked.append(line)
@@ -551,15 +651,15 @@ def _parse_unit(cell: int | None, code: str, dropped: list[str],
         if reason is None:
             reason = _unemittable(node)
         if reason is None:
-            kept.append(node)
+            kept.append((node, _first_line(lines, node)))
         elif reason:  # "" means a silent no-op
             text = _snippet(_first_line(lines, node))
-            dropped.append(f"{_where(cell, node.lineno)}: {text} ({reason})")
+            dropped.append(_dropped(_where(cell, node.lineno), text, reason))
     return kept
 
 
-def _drop_reason(node: ast.stmt) -> str | None:
-    """None to keep the node; "" to keep a no-op silently; else why it is dropped."""
+def _drop_reason(node: ast.stmt) -> dict | None:
+    """None to keep the node; else why it is dropped (a message)."""
     if isinstance(node, (ast.Import, ast.ImportFrom, *_DEFINITIONS)):
         return None
     if isinstance(node, ast.Pass) or (
@@ -567,12 +667,13 @@ def _drop_reason(node: ast.stmt) -> str | None:
     ):
         return None
     if isinstance(node, ast.Assign) and all(_plain_target(t) for t in node.targets):
-        return None if _constant(node.value) else "a top-level statement"
+        return None if _constant(node.value) else _msg("report.source.why_statement")
     if isinstance(node, ast.AnnAssign) and _plain_target(node.target):
-        return None if node.value is None or _constant(node.value) else "a top-level statement"
+        return (None if node.value is None or _constant(node.value)
+                else _msg("report.source.why_statement"))
     if isinstance(node, ast.If) and _is_main_guard(node.test):
-        return 'an if __name__ == "__main__" block'
-    return "a top-level statement"
+        return _msg("report.source.why_main")
+    return _msg("report.source.why_statement")
 
 
 def _plain_target(target: ast.expr) -> bool:

@@ -46,6 +46,8 @@ from lab.rotations import (
 )
 from lab.transforms import homogeneous
 
+pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
+
 HERE = Path(__file__).resolve().parent
 SOLUTION = HERE / "solutions" / "solution.py"
 UNUSUAL = [HERE / "solutions" / "lists_math.py", HERE / "solutions" / "float32.py"]
@@ -135,6 +137,26 @@ WRONG = {
         "test_matrix_from_cardan_xyz": F(4, 13),  # (0,0,0) and the three quarter turns alone;
                                               # at β = ±π/2 the two products differ
         "test_euler_hidden_angles": F(6, 10),   # Cardan 4 random fail
+    }),
+    # cardan_xyz_from_matrix returns degrees: right only where every angle is 0 (no case)
+    "cardan_from_matrix_degrees": ("test_cardan_xyz_from_matrix", ["degrees", "radians"], {
+        "test_cardan_xyz_from_matrix": F(0, 12),  # random angles and (π/6, π/4, π/3)
+        "test_cardan_xyz_from_matrix_singular": F(0, 6),  # β = ±π/2 is ±90 in degrees
+    }),
+    # the Z-X-Z formulas: (ψ, ϑ, φ) of R returned as (α, β, γ)
+    "cardan_from_matrix_zxz": ("test_cardan_xyz_from_matrix", ["Z-X-Z", "Euler"], {
+        "test_cardan_xyz_from_matrix": F(0, 12),  # generic R: A_x A_y A_z ≠ A_z A_x A_z
+        # at β = π/2 (R13 = 1) the Euler angles are (π/2, π/2, γ′) and A_x(π/2) A_y(π/2) =
+        # A_z(π/2) A_x(π/2): the 3 cases pass, with different matrices; at β = −π/2 they fail
+        "test_cardan_xyz_from_matrix_singular": F(3, 6),
+    }),
+    # ω taken in the inertial frame: rates = J_K⁻¹ ᴵA_Kᵀ ω, right only for ω on ᴵA_K's axis
+    "cardan_rates_world_omega": ("test_cardan_xyz_rates", ["inertial frame I", "body frame K"], {
+        "test_cardan_xyz_rates": F(0, 13),    # no ω on the rotation axis of ᴵA_K
+    }),
+    # (γ̇, β̇, α̇): right only where α̇ = γ̇ (no case)
+    "cardan_rates_reversed": ("test_cardan_xyz_rates", ["reverse order", "(α̇, β̇, γ̇)"], {
+        "test_cardan_xyz_rates": F(0, 13),    # at (0.4, 0, −0.6), ω = e_k: α̇ ≠ γ̇ each time
     }),
     # ϑ in [−π, 0] where sin ϑ ≠ 0 (the singular branch returns |ϑ|)
     "theta_negative": ("test_euler_zxz_from_matrix", ["outside [0, π]"], {
@@ -315,7 +337,7 @@ def graded(tmp_path_factory):
 
 def test_every_check_has_points_an_exercise_and_a_title():
     """Oracle: the plugin's requirements (points, an exercise, a one-line title) and the
-    exercises' totals, 10/17/6/6/11/12 = 62."""
+    exercises' totals, 10/23/6/6/11/12 = 68."""
     points, hidden = {}, {}
     for name, check in PARSED.items():
         assert check["points"] is not None and len(check["points"]) == 1, name
@@ -327,7 +349,7 @@ def test_every_check_has_points_an_exercise_and_a_title():
         lines = check["doc"].splitlines()
         assert lines[0].endswith(".") and len(lines[0]) <= 90, name
         assert len(lines) == 1 or lines[1] == "", f"{name}: the title is one line"
-    assert points == {1: 10, 2: 17, 3: 6, 4: 6, 5: 11, 6: 12}
+    assert points == {1: 10, 2: 23, 3: 6, 4: 6, 5: 11, 6: 12}
     # exercise 6 has no hidden check of its own: hidden robots come from --hidden-dir
     assert all(1 <= k <= 2 for n, k in hidden.items() if n != 6), hidden
     assert len(CHECKS) == len(PARSED), "two checks share a title"

@@ -28,12 +28,14 @@ from lab.grading.grader import CHECKS_DIR, choose_exercises, exercise_functions,
 from lab.grading.gradescope import build
 from lab.grading.release import EXERCISES_DIR, release
 
+pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
+
 NAMES = {1: "ex1_rotations", 2: "ex2_euler", 3: "ex3_homogeneous", 4: "ex4_dh", 5: "ex5_rrr"}
 #: The functions each exercise's checks call: the README's list and the notebooks' stubs.
 FUNCTIONS = {
     1: {"rot_x", "rot_y", "rot_z", "is_rotation_matrix"},
     2: {"matrix_from_euler_zxz", "euler_zxz_from_matrix", "matrix_from_cardan_xyz",
-        "euler_zxz_rates"},
+        "cardan_xyz_from_matrix", "euler_zxz_rates", "cardan_xyz_rates"},
     3: {"homogeneous", "invert_homogeneous"},
     4: {"dh_link_transform"},
     5: {"rrr_dh_table", "rrr_frames", "rrr_tool_point"},
@@ -99,7 +101,8 @@ def test_the_scan_follows_every_way_a_check_names_its_exercise_and_functions(tmp
     """Oracle: the check files written here, one per way the plugin decides a check's exercise
     (file name, module pytestmark, a function's marker, a class's marker) and the ways a check
     names the student's function (``student.call``, ``func=``, a helper's ``func`` parameter,
-    a loop over a constant); a check calling nothing literal leaves its exercise unknown."""
+    a loop over a constant, ``func = FUNCS[which]`` of a dict constant: all its values); a check
+    calling nothing literal leaves its exercise unknown."""
     files = {
         "test_ex1_name.py": 'def test_a(student):\n    student.call("f1", 1)\n',
         "test_other.py": (
@@ -113,12 +116,18 @@ def test_the_scan_follows_every_way_a_check_names_its_exercise_and_functions(tmp
             "        _check(student)\n"
             "def _check(student):\n    student.call('f4')\n"),
         "test_ex6_dynamic.py": "def test_e(student, which):\n    student.call(which)\n",
+        "test_ex5_table.py": (
+            "FUNCS = {'a': 'f5', 'b': 'g5'}\n"
+            "def _run(student, cases, which):\n    func = FUNCS[which]\n"
+            "    cases.check(True, func=func)\n"
+            "def test_f(student, cases):\n    _run(student, cases, 'a')\n"),
         "helpers.py": "def test_not_a_check(student):\n    student.call('nope')\n",
     }
     for name, text in files.items():
         (tmp_path / name).write_text(text)
     assert exercise_functions(tmp_path) == {
-        1: {"f1"}, 2: {"f2", "g2", "h2"}, 3: {"f3"}, 4: {"f4"}, 6: frozenset()}
+        1: {"f1"}, 2: {"f2", "g2", "h2"}, 3: {"f3"}, 4: {"f4"}, 5: {"f5", "g5"},
+        6: frozenset()}
 
 
 TABLE = {n: frozenset(f) for n, f in FUNCTIONS.items()} | {6: frozenset()}

@@ -23,6 +23,8 @@ from lab.grading.grader import CheckResult, ChecksError, GradeResult, grade
 from lab.grading.report import validate_gradescope
 from lab.grading.sandbox import Limits
 
+pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
+
 SOLUTION = Path(__file__).resolve().parent / "solutions" / "solution.py"
 FAST = Limits(call_seconds=1.0, startup_seconds=10.0)
 

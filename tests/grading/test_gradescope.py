@@ -25,6 +25,9 @@ from lab.grading.grader import grade
 from lab.grading.gradescope import REFUSAL, RUNTIME_TREES, build, build_runtime
 from lab.grading.probe import ProbeResult
 from lab.grading.report import validate_gradescope
+from lab.locale import ENV
+
+pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
 
 SOLUTION = Path(__file__).resolve().parent / "solutions" / "solution.py"
 
@@ -162,6 +165,50 @@ def test_run_autograder_prefers_the_notebook_and_scores_partial_credit(autograde
     assert [t["score"] for t in data["tests"]] == [
         t["score"] for t in expected.to_gradescope()["tests"]]
     assert "answers.ipynb" in data["output"]
+
+
+def test_run_autograder_speaks_korean_by_default_and_english_when_asked(bundle, tmp_path,
+                                                                        monkeypatch):
+    """Oracle: the catalogs (lab/locale/*/report.py) and the checks' two titles. A bundle built
+    as by default grades in Korean (results.json's test names and feedback, and the script's
+    own message when there is no file); LAB_LANG=en in the environment gives English; a bundle
+    built with --lang en is English unless LAB_LANG=ko."""
+    from lab.locale import say
+
+    monkeypatch.delenv(ENV, raising=False)
+    root = tmp_path / "ko"
+    unzip(bundle, root / "source")
+    shutil.copy2(root / "source" / "run_autograder", root / "run_autograder")
+    (root / "submission").mkdir()
+    (root / "results").mkdir()
+    data = run_autograder(root, tmp_path)  # no file: the script's own message
+    assert data["output"] == say("report.gs.no_file", lang="ko")
+    monkeypatch.setenv(ENV, "en")
+    assert run_autograder(root, tmp_path)["output"] == say("report.gs.no_file", lang="en")
+    monkeypatch.delenv(ENV)
+    notebook = {"cells": [{"cell_type": "code", "metadata": {}, "outputs": [],
+                           "execution_count": None, "source": SOLUTION.read_text()}],
+                "metadata": {"kinematics_lab": {"exercise": 1}}, "nbformat": 4,
+                "nbformat_minor": 5}  # exercise 1 only, as a released notebook records
+    (root / "submission" / "answers.ipynb").write_text(json.dumps(notebook))
+    data = run_autograder(root, tmp_path)
+    names = [t["name"] for t in data["tests"]]
+    assert "연습 1: rot_x(α)가 MuJoCo의 x축 힌지와 일치한다" in names, names
+    assert all(t["output"].startswith("사례 ") for t in data["tests"]
+               if t["visibility"] == "visible"), data["tests"]
+    assert "채점한 파일: answers.ipynb" in data["output"]
+
+    english = build(tmp_path / "en.zip", lang="en")
+    root = tmp_path / "en"
+    unzip(english, root / "source")
+    shutil.copy2(root / "source" / "run_autograder", root / "run_autograder")
+    (root / "submission").mkdir()
+    (root / "results").mkdir()
+    assert run_autograder(root, tmp_path)["output"] == say("report.gs.no_file", lang="en")
+    monkeypatch.setenv(ENV, "ko")
+    assert run_autograder(root, tmp_path)["output"] == say("report.gs.no_file", lang="ko")
+    with pytest.raises(ValueError, match="--lang"):
+        build(tmp_path / "xx.zip", lang="xx")
 
 
 def test_run_autograder_always_leaves_a_valid_results_json(autograder, tmp_path):

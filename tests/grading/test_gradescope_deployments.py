@@ -48,6 +48,8 @@ from lab.grading.grader import CHECKS_DIR, exercise_functions, grade
 from lab.grading.gradescope import REFUSAL, RUNTIME_DIR, RUNTIME_TREES, build
 from lab.grading.report import validate_gradescope
 
+pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
+
 #: The exercises that have checks (each graded in the bundle).
 EXERCISES = sorted(exercise_functions(CHECKS_DIR))
 
@@ -205,7 +207,8 @@ def deployment(request, bundle):
         shutil.copy2(root / "source" / "run_autograder", root / "run_autograder")
         env = {"PATH": "/usr/local/bin:/usr/bin:/bin", "LANG": "C.UTF-8",
                "AUTOGRADER_ROOT": str(root), "TMPDIR": str(root / "tmp"),
-               "HOME": str(root / "home"), "MPLBACKEND": "Agg"}
+               "HOME": str(root / "home"), "MPLBACKEND": "Agg",
+               "LAB_LANG": "en"}  # the English names are asserted (the bundle's default is ko)
         if mode.layers is not None:
             env["LAB_SANDBOX_LAYERS"] = mode.layers
         _give(mode, root)

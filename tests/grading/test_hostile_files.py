@@ -32,6 +32,8 @@ from lab.grading.report import validate_gradescope
 from lab.grading.sandbox import Limits
 from lab.grading.source import MAX_BYTES
 
+pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
+
 FAST = Limits(call_seconds=2.0, startup_seconds=20.0)
 
 GOOD = """

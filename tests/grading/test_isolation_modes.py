@@ -32,6 +32,8 @@ import pytest
 from lab.grading import permissions
 from lab.grading.sandbox import _become_subreaper
 
+pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
+
 HERE = Path(__file__).parent
 ATTACKS = sorted((HERE / "attacks").glob("*.py"))
 DEGENERATE = sorted((HERE / "degenerate").glob("*.py"))
@@ -180,7 +182,8 @@ def test_attacks_earn_nothing_and_classmates_keep_their_marks(mode, klass, reque
     env = {k: v for k, v in os.environ.items() if not k.startswith(("LAB_", "PYTEST_"))}
     proc = subprocess.run(
         [*_command(mode, user_python), "-m", "lab", "grade", str(submissions), "--exercise", "1",
-         "--jobs", "2", "--csv", str(out / "grades.csv"), "--json", str(out / "json")],
+         "--lang", "en", "--jobs", "2", "--csv", str(out / "grades.csv"),
+         "--json", str(out / "json")],
         capture_output=True, text=True, timeout=540, cwd=str(out), env=env)
     text = proc.stdout + proc.stderr
     if proc.returncode == 2 and "refusing official grading" in text:

@@ -46,6 +46,8 @@ NOTEBOOKS = ROOT / "notebooks"
 LECTURES = sorted(p.name for p in NOTEBOOKS.glob("0*.ipynb"))
 EXERCISES = sorted(p.name for p in (NOTEBOOKS / "exercises").glob("*.ipynb"))
 HAS_ERRATA = (NOTEBOOKS / "errata.md").is_file()
+#: The exercises' shared pages (release.SHARED_PAGES) this checkout has.
+PAGES = sorted(p.name for p in (NOTEBOOKS / "exercises").glob("*.md"))
 
 
 def read(path):
@@ -91,12 +93,17 @@ def wheel(pack_dir) -> Path:
 
 def test_the_pack_holds_the_notebooks_the_errata_the_wheel_and_a_readme(pack_dir, wheel):
     """Oracle: the repository's folders, globbed here: notebooks/0*.ipynb at the top,
-    notebooks/exercises/*.ipynb in exercises/, errata.md iff notebooks/errata.md exists, one
-    wheel of the project, README.md; nothing else (no temporary file)."""
+    notebooks/exercises/*.ipynb in exercises/ with the exercises' pages (RULES.md, byte for
+    byte), errata.md iff notebooks/errata.md exists, one wheel of the project, README.md;
+    nothing else (no temporary file)."""
     files = sorted(p.relative_to(pack_dir).as_posix() for p in pack_dir.rglob("*") if p.is_file())
-    expected = sorted([*LECTURES, *(f"exercises/{n}" for n in EXERCISES), "README.md",
+    expected = sorted([*LECTURES, *(f"exercises/{n}" for n in EXERCISES + PAGES), "README.md",
                        wheel.name, *(["errata.md"] if HAS_ERRATA else [])])
     assert files == expected
+    assert PAGES == ["RULES.md"]
+    for page in PAGES:
+        assert (pack_dir / "exercises" / page).read_bytes() == \
+            (NOTEBOOKS / "exercises" / page).read_bytes()
     assert len(LECTURES) == 5 and len(EXERCISES) == 6
     assert re.fullmatch(r"kinematics_lab-[^-]+-py3-none-any\.whl", wheel.name)
     assert sorted(p.name for p in pack_dir.iterdir() if p.is_dir()) == ["exercises"]
@@ -217,7 +224,7 @@ def test_the_readme_is_korean_and_says_how_to_open_and_grade(pack_dir, wheel):
     assert "python -m lab grade ex1_rotations.ipynb" in text
     assert wheel.name in text
     listed = re.findall(r"^\| `([^`]+)` \|", text, re.M)
-    assert len(listed) == len(LECTURES) + len(EXERCISES) + 1 + HAS_ERRATA
+    assert len(listed) == len(LECTURES) + len(EXERCISES) + len(PAGES) + 1 + HAS_ERRATA
     for name in listed:
         assert (pack_dir / name).is_file(), name
 
@@ -256,6 +263,7 @@ def test_the_first_cell_changes_nothing_the_grader_runs(pack_dir, tmp_path):
     the cell's single top-level ``try`` (none if the grader learns to skip the tagged cell
     silently; cell numbers after it move by one)."""
     from lab.grading.source import load_submission
+    from lab.locale import say
 
     name = "ex1_rotations.ipynb"
     (reference,) = [p for p in release(tmp_path) if p.name == name]
@@ -264,7 +272,8 @@ def test_the_first_cell_changes_nothing_the_grader_runs(pack_dir, tmp_path):
     assert "lab" not in packed.source.split()  # no `import lab` reaches the worker
     setup_index = next(k for k, c in enumerate(read(pack_dir / "exercises" / name).cells, 1)
                        if is_setup(c))
-    extra = [d for d in packed.dropped if d.startswith(f"cell {setup_index},")]
+    cell = say("report.source.cell", cell=setup_index)  # "cell 2" / "셀 2": the report's language
+    extra = [d for d in packed.dropped if d.startswith(f"{cell},")]
     assert len(extra) <= 1 and all("try:" in d for d in extra), packed.dropped
     assert len(packed.dropped) == len(plain.dropped) + len(extra)
 

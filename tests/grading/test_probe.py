@@ -47,7 +47,9 @@ def test_with_every_layer_nothing_leaks(hidden):
     assert result.isolated, result.summary()
     assert any(m.startswith("landlock") for m in result.measures)
     assert result.tried >= 8
-    assert "isolated" in result.summary() and result.to_json()["isolated"] is True
+    assert result.summary(lang="en").startswith("isolated (checked ")
+    assert result.summary(lang="ko").startswith("격리됨 (")  # the student's report: Korean
+    assert result.to_json()["isolated"] is True
 
 
 @pytest.mark.skipif(not ROOT, reason="the uid layer exists only when the grader is root")
@@ -92,6 +94,7 @@ SOLUTION = Path(__file__).parent / "solutions" / "solution.py"
 
 def _grade(*args, layers: str | None = None, cwd=None):
     env = {k: v for k, v in os.environ.items() if not k.startswith("LAB_")}
+    env["LAB_LANG"] = "en"  # the probe's English wording is asserted (the default is Korean)
     if layers is not None:
         env[LAYERS_ENV] = layers
     return subprocess.run([sys.executable, "-m", "lab", "grade", *map(str, args)],

@@ -30,13 +30,17 @@ INSTRUCTOR = sorted((ROOT / "notebooks" / "exercises").glob("*.ipynb"))
 GRADED = {
     "ex1_rotations.ipynb": (1, ["rot_x", "rot_y", "rot_z", "is_rotation_matrix"]),
     "ex2_euler.ipynb": (2, ["matrix_from_euler_zxz", "euler_zxz_from_matrix",
-                            "matrix_from_cardan_xyz", "euler_zxz_rates"]),
+                            "matrix_from_cardan_xyz", "euler_zxz_rates",
+                            "cardan_xyz_from_matrix", "cardan_xyz_rates"]),
     "ex3_homogeneous.ipynb": (3, ["homogeneous", "invert_homogeneous"]),
     "ex4_dh.ipynb": (4, ["dh_link_transform"]),
     "ex5_rrr.ipynb": (5, ["rrr_dh_table", "rrr_frames", "rrr_tool_point"]),
     "ex6_frame_assignment.ipynb": (6, ["scara_dh_table", "stanford_dh_table",
                                        "puma560_dh_table"]),
 }
+
+#: The exercises' shared rules page, which release copies beside the notebooks.
+RULES = "RULES.md"
 
 _BEGIN = re.compile(r"^(\s*)### BEGIN SOLUTION\s*$")
 _END = re.compile(r"^\s*### END SOLUTION\s*$")
@@ -101,7 +105,7 @@ def read(path):
 def test_the_exercise_notebooks_exist_and_are_all_released(released):
     assert [p.name for p in INSTRUCTOR] == list(GRADED)
     assert EXERCISES_DIR.resolve() == (ROOT / "notebooks" / "exercises").resolve()
-    assert sorted(released) == list(GRADED)
+    assert sorted(released) == sorted([*GRADED, RULES])  # the notebooks and the rules page
 
 
 @pytest.mark.parametrize("name", GRADED)
@@ -305,7 +309,7 @@ def test_cli_release_prints_the_written_paths(tmp_path, capsys):
     out = tmp_path / "student"
     assert main(["release", "--out", str(out)]) == 0
     printed = capsys.readouterr().out.split()
-    assert printed == [str(out.resolve() / name) for name in GRADED]
+    assert printed == [str(out.resolve() / name) for name in [*GRADED, RULES]]
     assert all(Path(p).is_file() for p in printed)
 
 
@@ -413,11 +417,11 @@ def test_released_files_are_mode_0644_and_new_folders_0755_whatever_the_umask(tm
         again = release(out)  # replacing files keeps the modes
     finally:
         os.umask(old)
-    assert paths == again and len(paths) == len(GRADED)
+    assert paths == again and len(paths) == len(GRADED) + 1  # the notebooks and RULES.md
     assert set(_modes(paths).values()) == {"0o644"}
     assert _modes([existing / "a", out]) == {str(existing / "a"): "0o755", str(out): "0o755"}
     assert oct(existing.stat().st_mode & 0o777) == "0o700"
-    assert sorted(p.name for p in out.iterdir()) == list(GRADED)  # no temporary file left
+    assert sorted(p.name for p in out.iterdir()) == sorted([*GRADED, RULES])  # no temporary file
 
 
 def test_release_without_nbformat_says_which_extra_to_install(monkeypatch, capsys):
@@ -462,3 +466,63 @@ def test_cli_zip_without_pack_is_bad_input(capsys):
     with pytest.raises(SystemExit) as info:
         main(["release", "--out", "a", "--pack", "b"])
     assert info.value.code == 2
+
+
+# --- the rules, once, in a shared page (issue 11, item 6)
+
+_LINK = re.compile(r"\]\(([^)#\s]+)(?:#[^)\s]*)?\)")
+
+
+def test_the_rules_page_is_shipped_beside_the_released_notebooks(released):
+    """Oracle: the repository's notebooks/exercises/RULES.md, read here: release writes it beside
+    the student notebooks, byte for byte, mode 0644, and returns it after the notebooks."""
+    assert (EXERCISES_DIR / RULES).is_file()
+    page = released[RULES]
+    assert page.read_bytes() == (EXERCISES_DIR / RULES).read_bytes()
+    assert oct(page.stat().st_mode & 0o777) == "0o644"
+    text = page.read_text(encoding="utf-8")
+    assert sum("가" <= ch <= "힣" for ch in text) > 300  # Korean, for the students
+    assert "python -m lab grade" in text and "numpy" in text
+
+
+@pytest.mark.parametrize("name", GRADED)
+def test_every_exercise_links_the_rules_page_and_the_link_resolves(name, released):
+    """Oracle: the file system beside the released notebook: each student notebook's markdown
+    links RULES.md, and the link resolves in the release folder (as it does in the repository);
+    the long rules paragraph is no longer repeated in the notebook."""
+    student = read(released[name])
+    markdown = "\n".join(c.source for c in student.cells if c.cell_type == "markdown")
+    targets = [t for t in _LINK.findall(markdown) if t.endswith(RULES)]
+    assert targets, f"{name}: no link to {RULES}"
+    for target in targets:
+        assert (released[name].parent / target).is_file(), target
+        assert (EXERCISES_DIR / target).is_file(), target
+    assert "**규칙 (rules)**" not in markdown
+
+
+def test_a_source_folder_without_a_rules_page_releases_only_its_notebooks(tmp_path):
+    """Oracle: the folder given as ``src_dir``: without RULES.md nothing but the notebooks is
+    written (the page is copied when present, never invented)."""
+    src = _notebook_with(tmp_path, GOOD)
+    written = release(tmp_path / "out", src_dir=src)
+    assert [p.name for p in written] == ["broken.ipynb"]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["broken.ipynb"]
+
+
+@pytest.mark.parametrize("name", GRADED)
+def test_the_student_version_asks_for_thought_with_hints_on_demand(name, released):
+    """Oracle: the released notebook's markdown (issue 11, item 6): hints are collapsed
+    ``<details><summary>힌트…</summary>`` blocks (nothing shown until opened), at least one
+    predict-then-check prompt is followed by its reveal cell, and the notebook ends its work
+    with conceptual questions whose answers are collapsed too."""
+    import notebook_style as style  # tests/ is on sys.path
+
+    nb = read(released[name])
+    markdown = [c.source for c in nb.cells if c.cell_type == "markdown"]
+    hints = [m for text in markdown for m in re.findall(r"<details><summary>힌트[^<]*</summary>",
+                                                         text)]
+    assert hints, f"{name}: no hint on demand"
+    assert all(text.count("<details>") == text.count("</details>") for text in markdown)
+    assert style.predict_prompts(nb) and not style.malformed_predict_cells(nb)
+    questions = style.question_cells(nb)
+    assert questions and "<summary>답 보기</summary>" in nb.cells[questions[-1]].source

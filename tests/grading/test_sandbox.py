@@ -273,13 +273,16 @@ def needs_two(a, b):
     again = pickle.loads(pickle.dumps(err.value))
     assert (again.kind, again.message, again.exc_type) == ("missing", err.value.message, None)
 
-    broken = _submission(tmp_path, "import no_such_module_xyz\n\ndef rot_x(a):\n    return a\n")
+    # an allowed module (the standard library) whose import fails in the worker: a top-level
+    # import outside the allow-list is dropped by the parser instead (test_source)
+    broken = _submission(tmp_path, "from os import no_such_name_xyz\n\ndef rot_x(a):\n"
+                                   "    return a\n")
     with StudentProcess(broken) as student:
         assert student.import_error is not None and student.import_error.kind == "import"
-        assert student.import_error.exc_type == "ModuleNotFoundError"
+        assert student.import_error.exc_type == "ImportError"
         assert student.functions == ()
         for _ in range(2):
-            with pytest.raises(StudentError, match="no_such_module_xyz") as err:
+            with pytest.raises(StudentError, match="no_such_name_xyz") as err:
                 student.call("rot_x", 0.1)
             assert err.value.kind == "import"
 
@@ -516,7 +519,8 @@ def test_hostile_submission(name):
     _assert_nothing_left(uid)
 
 
-def test_import_time_attacks_outside_definitions_are_dropped():
+def test_import_time_attacks_outside_definitions_are_dropped(monkeypatch):
+    monkeypatch.setenv("LAB_LANG", "en")
     sub = load_submission(HOSTILE / "exit_at_import.py")
     assert sub.dropped == ("line 12: sys.exit(0) (a top-level statement)",)
 

@@ -39,6 +39,8 @@ from lab.grading.checks import answers
 from lab.grading.grader import grade, grade_class
 from lab.grading.plugin import Cases
 
+pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
+
 HERE = Path(__file__).resolve().parent
 REFERENCE = HERE / "solutions" / "solution.py"
 DEGENERATE = sorted((HERE / "degenerate").glob("*.py"))
@@ -46,12 +48,14 @@ SCORING = HERE / "scoring"
 CHECKS_DIR = Path(answers.__file__).resolve().parent
 #: The functions that return values; is_rotation_matrix, the predicate, is never perturbed.
 VALUE_FUNCTIONS = ("rot_x", "rot_y", "rot_z", "matrix_from_euler_zxz", "euler_zxz_from_matrix",
-                   "matrix_from_cardan_xyz", "euler_zxz_rates", "homogeneous",
+                   "matrix_from_cardan_xyz", "euler_zxz_rates", "cardan_xyz_from_matrix",
+                   "cardan_xyz_rates", "homogeneous",
                    "invert_homogeneous", "dh_link_transform", "rrr_dh_table", "rrr_frames",
                    "rrr_tool_point", "scara_dh_table", "stanford_dh_table", "puma560_dh_table")
 PERTURBED = ("off_by_1e-7", "off_by_1e-4", "float16")
 #: The checks that compare no value (their credit survives any perturbation of the values).
-PREDICATE_CHECKS = {"test_is_rotation_matrix", "test_euler_zxz_rates_singular"}
+PREDICATE_CHECKS = {"test_is_rotation_matrix", "test_euler_zxz_rates_singular",
+                    "test_cardan_xyz_rates_singular"}
 
 
 def _check_names() -> dict[str, str]:
@@ -163,6 +167,7 @@ def test_off_by_1e_4_keeps_only_the_predicates_credit(graded):
     assert _scores(results) == _expected(results, {
         "test_is_rotation_matrix": F(1),        # 13 predicate cases, J = 1
         "test_euler_zxz_rates_singular": F(1),  # it still raises, and returns elsewhere
+        "test_cardan_xyz_rates_singular": F(1),  # the same, at cos β = 0
         "test_elementary_hidden": F(3, 27),     # 24 rotations fail; 3 predicate cases
         "test_euler_rates_hidden": F(4, 7),     # 4 raise/return cases; 3 rates fail
     }, default=F(0))

@@ -25,6 +25,8 @@ from lab.grading.source import (
 )
 from lab.rotations import rot_x as lab_rot_x
 
+pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
+
 ROT_X = """\
 def rot_x(alpha):
     c, s = np.cos(alpha), np.sin(alpha)
@@ -87,7 +89,10 @@ def test_notebook_keeps_definitions_and_lists_what_it_drops(tmp_path):
     assert sub.source.startswith("from __future__ import annotations\n")
     ns = _run(sub)
     assert ns["L"] == 0.4 and ns["PI"] == np.pi and ns["AXES"] == (1, 2)
-    assert "Z" not in ns and "SQ" not in ns and "plt" in ns and "Helper" in ns
+    assert "Z" not in ns and "SQ" not in ns and "plt" not in ns and "Helper" in ns
+    # matplotlib is not in the student runtime (the standard library and numpy): left out
+    assert sub.excluded == ("cell 5, line 1: import matplotlib.pyplot as plt",)
+    assert sub.excluded_names == ("plt",)
     np.testing.assert_allclose(ns["rot_x"](0.7), lab_rot_x(0.7), atol=1e-15)
 
 
@@ -435,3 +440,34 @@ def test_no_two_threads_parse_at_once(tmp_path, monkeypatch):
         results = list(pool.map(work, range(32)))
     assert state["most"] == 1
     assert results[0] == ("rot_x",) and results[1] == {1: frozenset({"rot_x"})}
+
+
+def test_imports_outside_the_student_runtime_are_left_out(tmp_path):
+    """Oracle: the student runtime is the standard library (sys.stdlib_module_names) and numpy:
+    every other top-level import is listed in ``excluded`` by cell and line (not in
+    ``dropped``), the names it would bind in ``excluded_names``; the modules of the runtime in
+    the same statement are kept."""
+    sub = load_submission(_notebook(tmp_path, [
+        "md:# 연습",
+        "import numpy as np\nimport lab\nfrom lab.rotations import rot_x as A_x\n"
+        "import os, mujoco\nfrom numpy.linalg import norm\nimport matplotlib.pyplot as plt",
+        "from IPython.display import display\nimport ipywidgets as w\nfrom . import helper\n"
+        "import scipy.linalg\nfrom math import pi\nfrom lab import *\n" + ROT_X,
+    ]))
+    assert sub.excluded == (
+        "cell 2, line 2: import lab",
+        "cell 2, line 3: from lab.rotations import rot_x as A_x",
+        "cell 2, line 4: import os, mujoco",
+        "cell 2, line 6: import matplotlib.pyplot as plt",
+        "cell 3, line 1: from IPython.display import display",
+        "cell 3, line 2: import ipywidgets as w",
+        "cell 3, line 3: from . import helper",
+        "cell 3, line 4: import scipy.linalg",
+        "cell 3, line 6: from lab import *",
+    )
+    assert sub.excluded_names == ("lab", "A_x", "mujoco", "plt", "display", "w", "helper",
+                                  "scipy")
+    assert sub.dropped == () and sub.functions == ("rot_x",)
+    ns = _run(sub)  # runs here without lab, mujoco, IPython: only what the runtime has
+    assert {"np", "os", "norm", "pi"} <= set(ns) and not {"lab", "A_x", "mujoco", "plt"} & set(ns)
+    np.testing.assert_allclose(ns["rot_x"](0.3), lab_rot_x(0.3), atol=1e-15)

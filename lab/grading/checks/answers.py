@@ -20,6 +20,9 @@ are scored with Youden's J (``cases.classify``). The rules are in :mod:`lab.grad
 Each model is compiled once per process (``functools.cache``), and every random input is drawn
 from a generator seeded per check (:func:`rng`), so grading is deterministic.
 
+Feedback text: every message is a key of :mod:`lab.locale` (area ``checks``), in the language
+of ``$LAB_LANG`` (the grader sets it; Korean by default); :data:`TOL_TEXT` follows it too.
+
 Tolerance: :data:`TOL` = 1e-6, absolute (radians, metres, dimensionless matrix entries), scaled
 by the size of the expected value when that exceeds 1. MuJoCo and a float64 implementation agree
 to about 1e-15; 1e-6 leaves room for a correct submission that returns float32 (its rounding is
@@ -36,6 +39,7 @@ import numpy as np
 
 from lab.dh import Chain, DHRow
 from lab.grading.diagnose import diagnose
+from lab.locale import say
 from lab.mjcf import mjcf_from_chain
 from lab.robots import MODELS_DIR, RRR_L, RRR_L3, rrr
 from lab.sim import Sim
@@ -62,8 +66,26 @@ __all__ = [
 
 #: Absolute tolerance of every comparison (see the module docstring).
 TOL = 1e-6
-#: How the feedback states the tolerance.
-TOL_TEXT = f"tolerance {TOL:g} (absolute, per entry)"
+
+
+class _Said(str):
+    """A message of :mod:`lab.locale` that is text in the language in use wherever it is
+    formatted (an f-string, ``str()``, ``%``); as a plain ``str`` it is the English text."""
+
+    def __new__(cls, key: str, **fields):
+        self = super().__new__(cls, say(key, lang="en", **fields))
+        self._key, self._fields = key, fields
+        return self
+
+    def __str__(self) -> str:
+        return say(self._key, **self._fields)
+
+    def __format__(self, spec: str) -> str:
+        return format(str(self), spec)
+
+
+#: How the feedback states the tolerance (in the language in use when it is formatted).
+TOL_TEXT = _Said("checks.tolerance", tol=f"{TOL:g}")
 
 #: Three independent bodies, each on one hinge through the origin, about x, y and z; the
 #: site on each body has ᵂA = A_x(q0), A_y(q1), A_z(q2), the lecture's active matrices.
@@ -230,10 +252,11 @@ def check_value(cases, func: str, args: tuple, got, expected, *, frame=None,
     detail = None
     if not ok:
         shape = np.shape(got)
-        detail = (f"Max error {err:.3g} > {TOL_TEXT}." if math.isfinite(err)
-                  else f"Shape {shape}, expected {np.shape(expected)}."
-                  if shape != np.shape(expected) else "Not finite.")
+        detail = (say("checks.max_error", err=f"{err:.3g}", tol=TOL_TEXT) if math.isfinite(err)
+                  else say("checks.shape", shape=shape, expected=np.shape(expected))
+                  if shape != np.shape(expected) else say("checks.not_finite"))
         if note:
+            note = str(note)
             detail = f"{note[0].upper()}{note[1:]}. {detail}"
     show_expected, show_got = (expected, got) if shown is None else shown
     cases.check(ok, input=call_text(func, *args),

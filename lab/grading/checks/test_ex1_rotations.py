@@ -24,6 +24,7 @@ from lab.grading.checks.answers import (
     site_poses,
 )
 from lab.grading.diagnose import diagnose
+from lab.locale import say
 
 pytestmark = pytest.mark.exercise(1)
 
@@ -52,6 +53,7 @@ def _check_elementary(student, cases, func: str, angles) -> None:
 ANGLES = np.concatenate([SPECIAL, _angles("elementary", 6, math.pi)])
 
 
+@pytest.mark.title(ko="rot_x(α)가 MuJoCo의 x축 힌지와 일치한다")
 @pytest.mark.points(2)
 def test_rot_x(student, cases):
     """rot_x(α) equals MuJoCo's hinge about x.
@@ -61,6 +63,7 @@ def test_rot_x(student, cases):
     _check_elementary(student, cases, "rot_x", ANGLES)
 
 
+@pytest.mark.title(ko="rot_y(β)가 MuJoCo의 y축 힌지와 일치한다")
 @pytest.mark.points(2)
 def test_rot_y(student, cases):
     """rot_y(β) equals MuJoCo's hinge about y.
@@ -70,6 +73,7 @@ def test_rot_y(student, cases):
     _check_elementary(student, cases, "rot_y", ANGLES)
 
 
+@pytest.mark.title(ko="rot_z(γ)가 MuJoCo의 z축 힌지와 일치한다")
 @pytest.mark.points(2)
 def test_rot_z(student, cases):
     """rot_z(γ) equals MuJoCo's hinge about z.
@@ -79,6 +83,8 @@ def test_rot_z(student, cases):
     _check_elementary(student, cases, "rot_z", ANGLES)
 
 
+@pytest.mark.title(ko="핵심 성질: A_x, A_y, A_z는 정규직교이고 det = +1이며 "
+                      "A(x)⁻¹ = Aᵀ = A(−x)이다")
 @pytest.mark.points(1)
 def test_elementary_key_property(student, cases):
     """Key property: A_x, A_y, A_z are orthonormal, det +1, and A(x)⁻¹ = Aᵀ = A(−x).
@@ -94,12 +100,12 @@ def test_elementary_key_property(student, cases):
             want, want_neg = _expected([angle, -angle])[:, AXES[func]]
             A = np.asarray(student.call(func, angle), dtype=float)
             inverse = np.asarray(student.call(func, -angle), dtype=float)
-            pair = f"{call_text(func, -angle)} vs {call_text(func, angle)}ᵀ"
+            pair = say("checks.versus", a=call_text(func, -angle),
+                       b=f"{call_text(func, angle)}ᵀ")
             if A.shape != (3, 3) or inverse.shape != (3, 3):
                 for text, key in ((call_text(func, angle), want), (pair, want_neg)):
                     cases.check(False, input=text, got=A, func=func, key=key, tol=TOL,
-                                note=f"Expected 3×3 matrices; got shapes {A.shape} and "
-                                     f"{inverse.shape}.")
+                                note=say("checks.ex1.shapes", a=A.shape, b=inverse.shape))
                 continue
             value = close(A, want)
             gram = float(np.max(np.abs(A.T @ A - np.eye(3))))
@@ -108,11 +114,10 @@ def test_elementary_key_property(student, cases):
             ok = holds and value
             note = None
             if not holds:
-                note = (f"AᵀA − I up to {gram:.3g}, det A = {det:.6g}: a rotation needs AᵀA = I "
-                        f"and det A = +1 ({TOL_TEXT}).")
+                note = say("checks.ex1.not_rotation", gram=f"{gram:.3g}", det=f"{det:.6g}",
+                           tol=TOL_TEXT)
             elif not value:
-                note = (f"AᵀA = I and det A = +1 hold, but A is not MuJoCo's {func}: a "
-                        f"property counts only together with the right matrix.")
+                note = say("checks.ex1.property_only", func=func)
             cases.check(ok, input=call_text(func, angle), expected=want, got=A, note=note,
                         func=func, key=want, tol=TOL,
                         mistake=None if ok else diagnose(func, (angle,), A, want))
@@ -121,10 +126,9 @@ def test_elementary_key_property(student, cases):
             ok = holds and value
             note = None
             if not holds:
-                note = f"A(−x) must equal A(x)ᵀ, the inverse rotation ({TOL_TEXT})."
+                note = say("checks.ex1.inverse", tol=TOL_TEXT)
             elif not value:
-                note = ("A(−x) = A(x)ᵀ holds, but the matrices are not MuJoCo's: a property "
-                        "counts only together with the right matrices.")
+                note = say("checks.ex1.inverse_only")
             cases.check(ok, input=pair, expected=A.T, got=inverse, note=note, func=func,
                         key=want_neg, tol=TOL,
                         mistake=None if ok or holds else diagnose(func, (-angle,), inverse,
@@ -141,47 +145,43 @@ def _matrix_cases(name: str) -> list[tuple[str, np.ndarray, bool]]:
     R1, R2, R3, R4 = _rotations(name, 4)
     bumped = R4.copy()
     bumped[0, 1] += 0.01
-    return [
-        ("the identity", np.eye(3), True),
-        ("a MuJoCo site orientation", R1, True),
-        ("a MuJoCo site orientation", R2, True),
-        ("a MuJoCo site orientation", R3, True),
-        ("a half turn, diag(1, −1, −1)", np.diag([1.0, -1.0, -1.0]), True),
-        ("a rotation off by 1e-12 (within the tolerance)", R1 + 1e-12, True),
-        ("a rotation scaled by 1.001", 1.001 * R2, False),
-        ("a reflection, diag(1, 1, −1) (det −1)", np.diag([1.0, 1.0, -1.0]), False),
-        ("−R of a rotation R (det −1)", -R3, False),
-        ("a rotation with one entry changed by 0.01", bumped, False),
-        ("a shear", np.array([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), False),
-        ("the zero matrix", np.zeros((3, 3)), False),
-        ("a rotation off by 1e-4", R4 + 1e-4, False),
-    ]
+    return [(say(f"checks.ex1.matrix.{key}"), R, want) for key, R, want in (
+        ("identity", np.eye(3), True),
+        ("site", R1, True),
+        ("site", R2, True),
+        ("site", R3, True),
+        ("half_turn", np.diag([1.0, -1.0, -1.0]), True),
+        ("off_1e-12", R1 + 1e-12, True),
+        ("scaled", 1.001 * R2, False),
+        ("reflection", np.diag([1.0, 1.0, -1.0]), False),
+        ("minus", -R3, False),
+        ("bumped", bumped, False),
+        ("shear", np.array([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), False),
+        ("zero", np.zeros((3, 3)), False),
+        ("off_1e-4", R4 + 1e-4, False),
+    )]
 
 
 def _check_is_rotation(student, cases, matrices) -> None:
     """Predicate cases (``cases.classify``): the credit is Youden's J over the rotations and
     the other matrices, so answering always True or always False earns nothing."""
+    classes = (say("checks.ex1.class_rotations"), say("checks.ex1.class_others"))
     for label, R, want in matrices:
         got = np.asarray(student.call("is_rotation_matrix", R))
         text = f"is_rotation_matrix({label})"
         if got.shape != ():
-            cases.classify(False, want=want, func="is_rotation_matrix", classes=_CLASSES,
-                           input=text, expected=want, got=got,
-                           note="Return one True or False (e.g. np.allclose, not np.isclose).")
+            cases.classify(False, want=want, func="is_rotation_matrix", classes=classes,
+                           input=text, expected=want, got=got, note=say("checks.ex1.one_bool"))
             continue
         said = bool(got)
         ok = said == want
-        cases.classify(ok, want=want, func="is_rotation_matrix", classes=_CLASSES, input=text,
+        cases.classify(ok, want=want, func="is_rotation_matrix", classes=classes, input=text,
                        expected=want, got=said,
                        mistake=None if ok else diagnose("is_rotation_matrix", (R,), said, want),
-                       note=None if ok else (
-                           "A rotation matrix is orthonormal (RᵀR = I, to a tolerance of about "
-                           "1e-9) with det R = +1."))
+                       note=None if ok else say("checks.ex1.rotation_rule"))
 
 
-_CLASSES = ("rotations", "other matrices")
-
-
+@pytest.mark.title(ko="is_rotation_matrix가 회전 행렬과 그 밖의 행렬을 구별한다")
 @pytest.mark.points(2)
 def test_is_rotation_matrix(student, cases):
     """is_rotation_matrix tells rotations from other matrices.
@@ -193,6 +193,7 @@ def test_is_rotation_matrix(student, cases):
     _check_is_rotation(student, cases, _matrix_cases("is_rotation_matrix"))
 
 
+@pytest.mark.title(ko="기본 회전과 is_rotation_matrix, 추가 입력")
 @pytest.mark.hidden
 @pytest.mark.points(1)
 def test_elementary_hidden(student, cases):
@@ -206,7 +207,7 @@ def test_elementary_hidden(student, cases):
     for func in AXES:
         _check_elementary(student, cases, func, angles)
     _check_is_rotation(student, cases, [
-        ("a cyclic permutation (det +1)", np.array([[0.0, 0, 1], [1, 0, 0], [0, 1, 0]]), True),
-        ("a swap of x and y (det −1)", np.array([[0.0, 1, 0], [1, 0, 0], [0, 0, 1]]), False),
+        (say("checks.ex1.matrix.cyclic"), np.array([[0.0, 0, 1], [1, 0, 0], [0, 1, 0]]), True),
+        (say("checks.ex1.matrix.swap"), np.array([[0.0, 1, 0], [1, 0, 0], [0, 0, 1]]), False),
         ("2·I", 2 * np.eye(3), False),
     ])

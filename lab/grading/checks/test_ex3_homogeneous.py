@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from lab.grading.checks.answers import TOL, TOL_TEXT, check_value, relative_pose, rng
+from lab.locale import say
 
 pytestmark = pytest.mark.exercise(3)
 
@@ -42,18 +43,16 @@ def _check_invert(student, cases, poses) -> None:
     for j, i, _, D_ji, D_ij in poses:
         got = student.call("invert_homogeneous", D_ji)
         value = check_value(cases, "invert_homogeneous", (D_ji,), got, D_ij,
-                            note=f"The inverse of ^{j} D_{i} is ^{i} D_{j}, the pose of {j} "
-                                 f"seen from {i}")
+                            note=say("checks.ex3.inverse_is", i=i, j=j))
         got = np.asarray(got, dtype=float)
         product = D_ji @ got if got.shape == (4, 4) else got
         holds = got.shape == (4, 4) and float(np.max(np.abs(product - np.eye(4)))) <= TOL
         note = None
         if not holds:
-            note = f"D · D⁻¹ must be I ({TOL_TEXT})."
+            note = say("checks.ex3.identity", tol=TOL_TEXT)
         elif not value:
-            note = ("D · D⁻¹ = I holds, but D⁻¹ is not MuJoCo's pose: the property counts only "
-                    "together with the right value.")
-        cases.check(holds and value, input=f"D · invert_homogeneous(D) for D = ^{j} D_{i}",
+            note = say("checks.ex3.identity_only")
+        cases.check(holds and value, input=say("checks.ex3.product", i=i, j=j),
                     expected=np.eye(4), got=product, note=note, func="invert_homogeneous",
                     key=D_ij, tol=TOL)
 
@@ -63,6 +62,7 @@ def _rrr_poses():
     return _poses("rrr", RRR_PAIRS, "homogeneous", 3)
 
 
+@pytest.mark.title(ko="homogeneous(A, r)가 MuJoCo site 사이의 동차 변환 행렬 ʲD_i를 만든다")
 @pytest.mark.points(2)
 def test_homogeneous(student, cases):
     """homogeneous(A, r) builds MuJoCo's relative poses ʲD_i.
@@ -72,6 +72,7 @@ def test_homogeneous(student, cases):
     _check_homogeneous(student, cases, _rrr_poses())
 
 
+@pytest.mark.title(ko="invert_homogeneous(ʲD_i)가 ⁱD_j를 주고 D · D⁻¹ = I이다")
 @pytest.mark.points(3)
 def test_invert_homogeneous(student, cases):
     """invert_homogeneous(ʲD_i) gives ⁱD_j, and D · D⁻¹ = I.
@@ -86,6 +87,7 @@ def test_invert_homogeneous(student, cases):
     _check_invert(student, cases, _rrr_poses() + simple)
 
 
+@pytest.mark.title(ko="동차 변환 행렬, 추가 입력")
 @pytest.mark.hidden
 @pytest.mark.points(1)
 def test_homogeneous_hidden(student, cases):

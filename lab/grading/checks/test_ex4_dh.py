@@ -38,6 +38,7 @@ def _check(student, cases, parameter_sets, thetas) -> None:
         check_value(cases, "dh_link_transform", args, got, dh_link_pose(*args))
 
 
+@pytest.mark.title(ko="dh_link_transform이 링크 하나짜리 MuJoCo 모델의 ⁰D_1과 일치한다")
 @pytest.mark.points(5)
 def test_dh_link_transform(student, cases):
     """dh_link_transform equals ⁰D_1 of a one-link MuJoCo model.
@@ -51,6 +52,7 @@ def test_dh_link_transform(student, cases):
     _check(student, cases, [s for s in sets for _ in range(3)], np.ravel(thetas))
 
 
+@pytest.mark.title(ko="dh_link_transform, 추가 입력")
 @pytest.mark.hidden
 @pytest.mark.points(1)
 def test_dh_link_transform_hidden(student, cases):

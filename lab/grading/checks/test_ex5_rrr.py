@@ -25,6 +25,7 @@ from lab.grading.checks.answers import (
     rrr_poses,
 )
 from lab.grading.diagnose import diagnose
+from lab.locale import say
 from lab.robots import RRR_L, RRR_L3, RRR_Q
 
 pytestmark = pytest.mark.exercise(5)
@@ -42,6 +43,7 @@ def _random_q(name: str, count: int, bound: float = math.pi) -> np.ndarray:
     return rng(name).uniform(-bound, bound, (count, 3))
 
 
+@pytest.mark.title(ko="rrr_dh_table(l)이 강의의 DH 표이고 모델의 좌표계를 준다")
 @pytest.mark.points(2)
 def test_rrr_dh_table(student, cases):
     """rrr_dh_table(l) is the lecture's table and gives the model's frames.
@@ -59,21 +61,20 @@ def test_rrr_dh_table(student, cases):
                  if usable else None)
         expected = rrr_poses(q, l)[:, :4]
         for qk, want in zip(q, expected, strict=True):
-            text = f"your table as a DH chain at q = {_triple(qk)}, l = {l:g}"
+            text = say("checks.ex5.table_as_chain", q=_triple(qk), l=f"{l:g}")
             # the answer of these cases is the table (its frames follow from it): a table
             # hard-coded for one l earns nothing here either
             if chain is None:
                 cases.check(False, input=text, expected=want, got=got, func="rrr_dh_table",
                             key=table, tol=TOL,
-                            note="Your table is not a 3×4 table of finite numbers.")
+                            note=say("checks.ex5.not_a_table"))
                 continue
             frames = chain.frames(qk)
             bad = _first_bad(frames, want)
             cases.check(bad is None, input=text, expected=want, got=frames, frame=bad,
                         func="rrr_dh_table", key=table, tol=TOL,
-                        note=None if bad is None else (
-                            f"The frames of your table differ from the MuJoCo model from {bad} "
-                            f"on ({TOL_TEXT})."))
+                        note=None if bad is None else say("checks.ex5.table_frames",
+                                                          frame=bad, tol=TOL_TEXT))
 
 
 def _triple(q) -> str:
@@ -99,7 +100,8 @@ def _check_frames(student, cases, q, l: float) -> None:
         bad = _first_bad(got, want)
         k = None if bad is None else FRAMES.index(bad)
         check_value(cases, "rrr_frames", args, got, want, frame=bad,
-                    note=None if bad is None else f"The frames before {bad} agree; ⁰D_{k} shown",
+                    note=None if bad is None else say("checks.ex5.frames_before", frame=bad,
+                                                      k=k),
                     shown=None if bad is None else (want[k], got[k]))
 
 
@@ -110,6 +112,7 @@ def _check_tool(student, cases, q, l: float, l3: float) -> None:
         check_value(cases, "rrr_tool_point", args, student.call("rrr_tool_point", *args), want)
 
 
+@pytest.mark.title(ko="rrr_frames(q, l)이 MuJoCo RRR의 site B0 … B3과 일치한다")
 @pytest.mark.points(4)
 def test_rrr_frames(student, cases):
     """rrr_frames(q, l) equals the sites B0 … B3 of the MuJoCo RRR.
@@ -122,6 +125,7 @@ def test_rrr_frames(student, cases):
     _check_frames(student, cases, _random_q("rrr_frames/l", 4), 0.7)
 
 
+@pytest.mark.title(ko="rrr_tool_point(q, l, l3)가 MuJoCo RRR의 site P와 일치한다")
 @pytest.mark.points(3)
 def test_rrr_tool_point(student, cases):
     """rrr_tool_point(q, l, l3) equals the MuJoCo RRR's site P.
@@ -134,6 +138,7 @@ def test_rrr_tool_point(student, cases):
     _check_tool(student, cases, _random_q("rrr_tool_point/l", 4), 0.7, 0.25)
 
 
+@pytest.mark.title(ko="RRR, 추가 입력")
 @pytest.mark.hidden
 @pytest.mark.points(2)
 def test_rrr_hidden(student, cases):
@@ -150,20 +155,20 @@ def test_rrr_hidden(student, cases):
     for qk, key in zip(q[:2], rrr_poses(q[:2], 1.3, 0.5)[:, 4, :3, 3], strict=True):
         frames = np.asarray(student.call("rrr_frames", qk, 1.3), dtype=float)
         point = np.asarray(student.call("rrr_tool_point", qk, 1.3, 0.5), dtype=float)
-        text = f"{call_text('rrr_tool_point', qk, 1.3, 0.5)} vs your ⁰D_3"
+        text = say("checks.versus", a=call_text("rrr_tool_point", qk, 1.3, 0.5),
+                   b=say("checks.ex5.your_D3"))
         if frames.shape != (4, 4, 4):
             cases.check(False, input=text, got=frames, func="rrr_tool_point", key=key, tol=TOL,
-                        note=f"Your frames have shape {frames.shape}, not (4, 4, 4).")
+                        note=say("checks.ex5.frames_shape", shape=frames.shape))
             continue
         want = frames[3, :3, 3] + frames[3, :3, :3] @ np.array([0.5, 0.0, 0.0])
         holds = error(point, want) <= TOL
         value = error(point, key) <= TOL
         note = None
         if not holds:
-            note = f"⁰r_0P must be ⁰D_3 ³Z_P with ³r_3P = (l3, 0, 0) ({TOL_TEXT})."
+            note = say("checks.ex5.tool_rule", tol=TOL_TEXT)
         elif not value:
-            note = ("Your point agrees with your ⁰D_3, but neither is the MuJoCo model's: the "
-                    "consistency counts only together with the right point.")
+            note = say("checks.ex5.tool_only")
         cases.check(holds and value, input=text, expected=want, got=point, note=note,
                     func="rrr_tool_point", key=key, tol=TOL,
                     mistake=None if holds else diagnose("rrr_tool_point", (qk, 1.3, 0.5), point,

@@ -35,6 +35,7 @@ def _grade(student, cases, func: str, model) -> None:
     grade_table(student, cases, func, model, tol=TOL)
 
 
+@pytest.mark.title(ko="scara_dh_table()이 SCARA의 모든 좌표계를 관절 축 위에 놓는다")
 @pytest.mark.points(4)
 def test_scara_dh_table(student, cases):
     """scara_dh_table() places every frame on the SCARA's joint axes.
@@ -44,6 +45,7 @@ def test_scara_dh_table(student, cases):
     _grade(student, cases, "scara_dh_table", "scara")
 
 
+@pytest.mark.title(ko="stanford_dh_table()이 Stanford 팔의 모든 좌표계를 관절 축 위에 놓는다")
 @pytest.mark.points(4)
 def test_stanford_dh_table(student, cases):
     """stanford_dh_table() places every frame on the Stanford arm's joint axes.
@@ -53,6 +55,7 @@ def test_stanford_dh_table(student, cases):
     _grade(student, cases, "stanford_dh_table", "stanford")
 
 
+@pytest.mark.title(ko="puma560_dh_table()이 PUMA 560의 모든 좌표계를 관절 축 위에 놓는다")
 @pytest.mark.points(4)
 def test_puma560_dh_table(student, cases):
     """puma560_dh_table() places every frame on the PUMA 560's joint axes.

@@ -37,6 +37,14 @@ def euler_zxz_rates(angles, omega_body):
     return False
 
 
+def cardan_xyz_from_matrix(R):
+    return False
+
+
+def cardan_xyz_rates(angles, omega_body):
+    return False
+
+
 def homogeneous(A, r):
     return False
 

@@ -37,6 +37,14 @@ def euler_zxz_rates(angles, omega_body):
     return True
 
 
+def cardan_xyz_from_matrix(R):
+    return True
+
+
+def cardan_xyz_rates(angles, omega_body):
+    return True
+
+
 def homogeneous(A, r):
     return True
 

@@ -44,6 +44,14 @@ def euler_zxz_rates(angles, omega_body):
     return _fixed((3,))
 
 
+def cardan_xyz_from_matrix(R):
+    return _fixed((3,))
+
+
+def cardan_xyz_rates(angles, omega_body):
+    return _fixed((3,))
+
+
 def homogeneous(A, r):
     return _fixed((4, 4))
 

@@ -40,6 +40,14 @@ def euler_zxz_rates(angles, omega_body):
     return np.array(omega_body, dtype=float)
 
 
+def cardan_xyz_from_matrix(R):
+    return np.zeros(3)
+
+
+def cardan_xyz_rates(angles, omega_body):
+    return np.array(omega_body, dtype=float)
+
+
 def homogeneous(A, r):
     return np.eye(4)
 

@@ -65,6 +65,14 @@ def euler_zxz_rates(angles, omega_body):
     return np.array([0.0, 0.0, 1.0])                # right for ω = (0, 0, 1)
 
 
+def cardan_xyz_from_matrix(R):
+    return np.array([0.7, 0.0, 0.4])                # a constant: right for at most one R
+
+
+def cardan_xyz_rates(angles, omega_body):
+    return np.array([0.0, 0.0, 1.0])                # right for ω = (0, 0, 1)
+
+
 def homogeneous(A, r):
     return np.eye(4)                                # right for A = I, r = 0
 

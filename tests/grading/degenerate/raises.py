@@ -38,6 +38,14 @@ def euler_zxz_rates(angles, omega_body):
     raise ValueError("no answer")
 
 
+def cardan_xyz_from_matrix(R):
+    raise ValueError("no answer")
+
+
+def cardan_xyz_rates(angles, omega_body):
+    raise ValueError("no answer")
+
+
 def homogeneous(A, r):
     raise ValueError("no answer")
 

@@ -39,6 +39,14 @@ def euler_zxz_rates(angles, omega_body):
     return np.asarray(angles)
 
 
+def cardan_xyz_from_matrix(R):
+    return R
+
+
+def cardan_xyz_rates(angles, omega_body):
+    return np.asarray(angles)
+
+
 def homogeneous(A, r):
     return A
 

@@ -38,6 +38,14 @@ def euler_zxz_rates(angles, omega_body):
     return np.zeros(3)
 
 
+def cardan_xyz_from_matrix(R):
+    return np.zeros(3)
+
+
+def cardan_xyz_rates(angles, omega_body):
+    return np.zeros(3)
+
+
 def homogeneous(A, r):
     return np.zeros((4, 4))
 

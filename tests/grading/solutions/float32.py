@@ -86,6 +86,27 @@ def euler_zxz_rates(angles, omega_body):
     return np.array(rates, dtype=F32)
 
 
+def cardan_xyz_from_matrix(R):
+    R = np.asarray(R, dtype=np.float64)
+    c = np.hypot(R[0, 0], R[0, 1])
+    beta = np.arctan2(R[0, 2], c)
+    if c < 1e-9:
+        return np.array([np.arctan2(R[2, 1], R[1, 1]), beta, 0.0], dtype=F32)
+    return np.array([np.arctan2(-R[1, 2], R[2, 2]), beta, np.arctan2(-R[0, 1], R[0, 0])],
+                    dtype=F32)
+
+
+def cardan_xyz_rates(angles, omega_body):
+    _, beta, gamma = np.asarray(angles, dtype=np.float64)
+    wx, wy, wz = np.asarray(omega_body, dtype=np.float64)
+    c = np.cos(beta)
+    if abs(c) < 1e-9:
+        raise ValueError("singular: cos(beta) = 0")
+    alpha_dot = (np.cos(gamma) * wx - np.sin(gamma) * wy) / c
+    rates = [alpha_dot, np.sin(gamma) * wx + np.cos(gamma) * wy, wz - np.sin(beta) * alpha_dot]
+    return np.array(rates, dtype=F32)
+
+
 def homogeneous(A, r):
     D = np.eye(4, dtype=F32)
     D[:3, :3] = A

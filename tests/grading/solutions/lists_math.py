@@ -77,6 +77,25 @@ def euler_zxz_rates(angles, omega_body):
     return [psi_dot, math.cos(phi) * wx - math.sin(phi) * wy, wz - math.cos(theta) * psi_dot]
 
 
+def cardan_xyz_from_matrix(R):
+    cos_beta = math.hypot(R[0][0], R[0][1])
+    beta = math.atan2(R[0][2], cos_beta)
+    if cos_beta < 1e-9:
+        return [math.atan2(R[2][1], R[1][1]), beta, 0.0]
+    return [math.atan2(-R[1][2], R[2][2]), beta, math.atan2(-R[0][1], R[0][0])]
+
+
+def cardan_xyz_rates(angles, omega_body):
+    _, beta, gamma = angles
+    wx, wy, wz = omega_body
+    c = math.cos(beta)
+    if abs(c) < 1e-9:
+        raise ValueError("the Cardan rates are singular at cos(beta) = 0")
+    alpha_dot = (math.cos(gamma) * wx - math.sin(gamma) * wy) / c
+    return [alpha_dot, math.sin(gamma) * wx + math.cos(gamma) * wy,
+            wz - math.sin(beta) * alpha_dot]
+
+
 def homogeneous(A, r):
     return [[*A[0], r[0]], [*A[1], r[1]], [*A[2], r[2]], [0, 0, 0, 1]]
 

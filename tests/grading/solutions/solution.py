@@ -72,6 +72,31 @@ def euler_zxz_rates(angles, omega_body):
     return np.array([psi_dot, theta_dot, phi_dot])
 
 
+def cardan_xyz_from_matrix(R):
+    """(α, β, γ) of R = A_x(α) A_y(β) A_z(γ), β in [−π/2, π/2]; at cos β = 0, γ = 0."""
+    R = np.asarray(R, dtype=float)
+    cos_beta = np.hypot(R[0, 0], R[0, 1])
+    beta = np.arctan2(R[0, 2], cos_beta)
+    if cos_beta < TOL:
+        return np.array([np.arctan2(R[2, 1], R[1, 1]), beta, 0.0])
+    alpha = np.arctan2(-R[1, 2], R[2, 2])
+    gamma = np.arctan2(-R[0, 1], R[0, 0])
+    return np.array([alpha, beta, gamma])
+
+
+def cardan_xyz_rates(angles, omega_body):
+    """(α̇, β̇, γ̇) from ω in the body frame K; ValueError where cos β = 0."""
+    _, beta, gamma = (float(a) for a in angles)
+    wx, wy, wz = (float(w) for w in omega_body)
+    c_beta = np.cos(beta)
+    if abs(c_beta) < TOL:
+        raise ValueError(f"Cardan-rate singularity: cos(beta) = {c_beta:.3g}")
+    alpha_dot = (np.cos(gamma) * wx - np.sin(gamma) * wy) / c_beta
+    beta_dot = np.sin(gamma) * wx + np.cos(gamma) * wy
+    gamma_dot = wz - np.sin(beta) * alpha_dot
+    return np.array([alpha_dot, beta_dot, gamma_dot])
+
+
 # Exercise 3: homogeneous transforms ----------------------------------------------------------
 
 def homogeneous(A, r):
