@@ -25,14 +25,27 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "lab"))
 NOBODY_GROUP = {"test_isolation_modes.py", "test_gradescope_deployments.py"}
 
 
+#: The groups that take longest (about a minute each on these machines), started first so that
+#: no long group is left running alone at the end.
+LONGEST_FIRST = ("test_wheel.py", "nobody", "test_checks.py", "test_notebooks.py",
+                 "test_exercise_selection.py", "test_release.py", "test_plots.py")
+
+
+def _group(item) -> str:
+    name = item.path.name
+    return "nobody" if name in NOBODY_GROUP else name
+
+
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
     """Under ``pytest -n N --dist loadgroup`` (``make test``): each test file is one group, run
     whole by one worker (its module fixtures run once), except :data:`NOBODY_GROUP`, one group
-    together. Without xdist the marks change nothing."""
+    together; the :data:`LONGEST_FIRST` groups come first (the order within a file is kept).
+    Without xdist the marks change nothing."""
+    rank = {g: k for k, g in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(_group(item), len(rank)))  # stable: files stay in order
     for item in items:
-        name = item.path.name
-        item.add_marker(pytest.mark.xdist_group("nobody" if name in NOBODY_GROUP else name))
+        item.add_marker(pytest.mark.xdist_group(_group(item)))
 
 
 @pytest.fixture(scope="session")

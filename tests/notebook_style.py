@@ -10,8 +10,10 @@ print the offending piece.
 - :func:`hangul_share`: the share of Hangul among the letters the notebook prints, code names
   aside;
 - :func:`glyph_warnings`: matplotlib's "Glyph … missing from font(s)" in any output;
-- :func:`style_slips`: markdown that breaks the notation or the terms (프레임, Unicode
-  super/subscripts instead of LaTeX).
+- :func:`style_slips`: markdown that breaks the notation or the terms (프레임, 스스로 확인,
+  Unicode super/subscripts instead of LaTeX);
+- :func:`repeated_glosses`: English terms given again after their first use, "형상
+  (configuration)" twice.
 """
 
 from __future__ import annotations
@@ -176,6 +178,26 @@ def style_slips(nb) -> list[str]:
         prose = _CODE_SPAN.sub(" ", cell.source)
         if "프레임" in prose:
             slips.append(f"cell {k}: 프레임 (use 좌표계)")
+        if "스스로 확인" in prose or "셀프 체크" in prose:
+            slips.append(f"cell {k}: 스스로 확인/셀프 체크 (use 자가 점검)")
         if m := _UNICODE_SCRIPTS.search(prose):
             slips.append(f"cell {k}: {m.group()!r} outside math (write it in LaTeX)")
     return slips
+
+
+#: Parenthesised words after Korean that are units, not glosses: "(rad)", "(m)".
+UNITS = frozenset({"rad", "m", "s", "deg", "rad/s", "m/s"})
+_GLOSS = re.compile(r"[가-힣]\s?\(([a-z][A-Za-z \-]*)\)")
+
+
+def repeated_glosses(nb) -> dict[str, int]:
+    """English glosses, "형상(configuration)", that the notebook's markdown gives more than once
+    (outside code and math; lower-case words only, so a cited name "(Craig)" is not one, and
+    units are not)."""
+    counts: dict[str, int] = {}
+    for cell in nb.cells:
+        if cell.cell_type == "markdown":
+            for term in _GLOSS.findall(_CODE_SPAN.sub(" ", cell.source)):
+                if term not in UNITS:
+                    counts[term.lower()] = counts.get(term.lower(), 0) + 1
+    return {t: n for t, n in counts.items() if n > 1}

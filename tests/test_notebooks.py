@@ -149,6 +149,13 @@ def test_markdown_keeps_one_notation_and_the_lectures_terms(path):
     assert not style.style_slips(nbformat.read(path, as_version=4))
 
 
+@pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=_id)
+def test_an_english_term_is_given_once_at_its_first_use(path):
+    """Oracle: the stored markdown outside code and math: each English gloss after a Korean
+    term, "형상(configuration)", appears once per notebook (not on every use of the term)."""
+    assert not style.repeated_glosses(nbformat.read(path, as_version=4))
+
+
 def test_the_style_measures_can_fail():
     """Oracle: hand-made cells whose answer is known: an English print has share 0, a Korean
     one 1; a predict cell without its reveal, 프레임 and ᴵA_K in prose, a glyph warning are
@@ -165,6 +172,9 @@ def test_the_style_measures_can_fail():
     assert len(style.predict_prompts(new_notebook(cells=[prompt, new_code_cell("1")]))) == 1
     slips = new_notebook(cells=[nbformat.v4.new_markdown_cell("프레임 ᴵA_K, `ᴵA_K` $B_0$")])
     assert len(style.style_slips(slips)) == 2
+    glossed = new_notebook(cells=[nbformat.v4.new_markdown_cell(
+        "형상(configuration), 형상(configuration), 각 (rad), 각 (rad), 책(Craig), 책(Craig)")])
+    assert style.repeated_glosses(glossed) == {"configuration": 2}
     warn = new_notebook(cells=[new_code_cell("")])
     warn.cells[0].outputs = [nbformat.v4.new_output(
         "stream", name="stderr", text="UserWarning: Glyph 54633 (\\N{HANGUL SYLLABLE PYO}) "

@@ -39,7 +39,7 @@ DEV_ONLY = ("nbformat", "nbclient", "ipykernel", "hypothesis", "ruff", "pytest-t
 #: The modules that need the instructor extra (nbformat), and nothing else does.
 INSTRUCTOR_ONLY = {"lab.grading.release": "nbformat"}
 #: The lecture notebooks run with the installed lab.
-NOTEBOOKS = ("02_euler_singularity.ipynb", "05_rrr_case_study.ipynb")
+NOTEBOOKS = ("05_rrr_case_study.ipynb",)  # renders, a slider and an animation, all installed
 CELL_TIMEOUT = 120  # seconds per notebook cell
 COMMAND_TIMEOUT = 300  # seconds per command
 #: The report's last line, in English ("Total: 10/10") or Korean, the default ("총점: 10/10").
@@ -364,7 +364,9 @@ def kernel(installed) -> Installed:
 def test_lecture_notebook_runs_with_the_installed_lab(kernel, empty, name):
     """Oracle: the notebook's own assertions (each checks the lecture against MuJoCo or
     mathematics), run top to bottom in a fresh kernel of the venv from an empty folder, plus a
-    first cell asserting that its ``lab`` is the installed one."""
+    first cell asserting that its ``lab`` is the installed one; its MuJoCo pictures are there
+    (the installed lab renders) and its figures miss no glyph (the font came with the wheel's
+    dependencies, not from the machine)."""
     import nbformat
     from notebook_runner import run_notebook  # this folder
 
@@ -379,3 +381,6 @@ def test_lecture_notebook_runs_with_the_installed_lab(kernel, empty, name):
     errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
               if o.get("output_type") == "error"]
     assert not errors
+    import notebook_style as style
+
+    assert style.render_outputs(nb) and not style.glyph_warnings(nb)

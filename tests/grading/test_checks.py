@@ -23,18 +23,21 @@ from __future__ import annotations
 
 import ast
 import math
+import re
 from fractions import Fraction as F
 from pathlib import Path
 
 import numpy as np
 import pytest
+from feedback_match import findings, template_regex
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from lab.dh import Chain, DHRow, modified_dh_transform, standard_dh_transform
 from lab.grading.checks import answers
 from lab.grading.diagnose import diagnose
-from lab.grading.grader import grade, grade_class
+from lab.grading.grader import exercise_functions, grade, grade_class
+from lab.locale import catalog
 from lab.robots import rrr
 from lab.rotations import (
     euler_zxz_rates,
@@ -301,15 +304,20 @@ def _parse_checks() -> dict[str, dict]:
                     attr = (call.func if call else dec).attr
                     marks[attr] = [ast.literal_eval(a) for a in call.args] if call else []
                 doc = ast.get_docstring(node)
+                korean = next((ast.literal_eval(k.value) for dec in node.decorator_list
+                               if isinstance(dec, ast.Call) and dec.func.attr == "title"
+                               for k in dec.keywords if k.arg == "ko"), None)
                 checks[node.name] = {"title": doc.splitlines()[0].rstrip("."), "doc": doc,
-                                     "points": marks.get("points"), "hidden": "hidden" in marks,
-                                     "exercise": exercise}
+                                     "title_ko": korean, "points": marks.get("points"),
+                                     "hidden": "hidden" in marks, "exercise": exercise}
     return checks
 
 
 PARSED = _parse_checks()
 #: {the name the plugin gives a check (its docstring's first line): its function name}
 CHECKS = {c["title"]: name for name, c in PARSED.items()}
+#: the same for the Korean names (the ``title(ko=…)`` marker)
+CHECKS_KO = {c["title_ko"]: name for name, c in PARSED.items()}
 
 
 @pytest.fixture(scope="module")
@@ -328,6 +336,64 @@ def graded(tmp_path_factory):
         assert result.error is None, f"{path.name}: {result.error}"
         out[path.stem] = {CHECKS[c.name]: c for c in result.checks}
     return out
+
+
+def _exercises_of(path: Path) -> list[int]:
+    """The exercises whose functions the wrong file (alone, without the reference) defines."""
+    defined = {n.name for n in ast.parse(path.read_text(encoding="utf-8")).body
+               if isinstance(n, ast.FunctionDef)}
+    return sorted(n for n, funcs in exercise_functions(CHECKS_DIR).items() if funcs & defined)
+
+
+@pytest.fixture(scope="module")
+def graded_ko(tmp_path_factory):
+    """{wrong file: {check function: CheckResult}} in Korean, the grader's default language:
+    each wrong file appended to the reference, graded on the exercises of the functions it
+    replaces (the English side is :func:`graded`)."""
+    folder = tmp_path_factory.mktemp("korean")
+    reference = SOLUTION.read_text(encoding="utf-8")
+    by_exercises: dict[tuple[int, ...], list[Path]] = {}
+    for wrong in sorted(WRONG_DIR.glob("*.py")):
+        path = folder / wrong.name
+        path.write_text(reference + "\n\n" + wrong.read_text(encoding="utf-8"), encoding="utf-8")
+        by_exercises.setdefault(tuple(_exercises_of(wrong)), []).append(path)
+    out = {}
+    for exercises, paths in by_exercises.items():
+        for path, result in zip(paths, grade_class(paths, jobs=2, exercises=exercises,
+                                                   lang="ko"), strict=True):
+            assert result.error is None, f"{path.name}: {result.error}"
+            out[path.stem] = {CHECKS_KO[c.name]: c for c in result.checks}
+    return out
+
+
+HANGUL = re.compile("[가-힣]")
+
+
+@pytest.mark.parametrize("name", sorted(WRONG))
+def test_the_wrong_corpus_is_told_its_mistake_in_korean_too(graded, graded_ko, name):
+    """Oracle: the message catalogs (tests/grading/feedback_match.py). Graded in Korean, each
+    check of the wrong file scores what it scores in English; the English feedback names a
+    mistake of the diagnosis (an English finding, after "Likely mistake:"), and the Korean
+    feedback of the same check names the same one in Korean (after "추정되는 실수:"), with none
+    of the English labels."""
+    named = 0
+    for func, k in graded_ko[name].items():
+        e = graded[name][func]
+        assert (k.score, k.status) == (e.score, e.status), func
+        if e.passed or e.hidden:
+            continue
+        assert HANGUL.search(k.name) and HANGUL.search(k.output), (k.name, k.output)
+        for label in ("Expected:", "Received:", "Likely mistake:", "cases passed"):
+            assert label not in k.output, f"{name}, {k.name}: {label!r} in\n{k.output}"
+        english = findings(e.output, "en")
+        if "Likely mistake:" in e.output:
+            assert english, f"{name}, {e.name}: no finding of the catalog in\n{e.output}"
+            assert "추정되는 실수:" in k.output, k.output
+        missing = [key for key in sorted(english)
+                   if not template_regex(catalog("ko")[key]).search(k.output)]
+        assert not missing, f"{name}, {e.name}: {missing} not in the Korean feedback\n{k.output}"
+        named += bool(english)
+    assert named, f"{name}: no check names the mistake"
 
 
 # ---------------------------------------------------------------------------------------------

@@ -7,9 +7,8 @@ Oracles:
   its template (its fields as wildcards), so "the Korean report names the same mistake as the
   English one" means: the Korean feedback holds the Korean template of the very key whose
   English template the English feedback holds;
-- the wrong corpus ``wrong/*.py`` (each the reference solution with one mistake, as in
-  ``test_checks.py``), graded in both languages through the real pipeline (grader → pytest
-  with the plugin → the sandbox's worker);
+- (the wrong corpus in both languages is in ``test_checks.py``, which grades it in English
+  anyway: :func:`test_checks.test_the_wrong_corpus_is_told_its_mistake_in_korean_too`);
 - the reference solution (``solutions/solution.py``), which scores full marks, put in a
   notebook with the self-check imports a student's notebook has (``import lab``, ``from
   lab.rotations import rot_x``): still full marks, the imports reported once;
@@ -32,7 +31,7 @@ from pathlib import Path
 import pytest
 
 from lab.grading import report
-from lab.grading.grader import CHECKS_DIR, CheckResult, GradeResult, exercise_functions, grade
+from lab.grading.grader import CHECKS_DIR, CheckResult, GradeResult, grade
 from lab.grading.source import load_submission
 from lab.locale import ENV, catalog, use
 
@@ -116,99 +115,6 @@ def test_every_check_has_a_one_line_korean_title(path):
         assert HANGUL.search(title) and "\n" not in title and len(title) <= 80, node.name
         titles[node.name] = title
     assert len(set(titles.values())) == len(titles), "two checks share a Korean title"
-
-
-# ---------------------------------------------------------------------------- the wrong corpus
-
-
-#: The areas whose messages name a mistake: the diagnosis, the frame-assignment verdicts, the
-#: checks' notes.
-FINDINGS = ("diagnose.", "assignment.", "checks.", "checks_ex2.")
-
-
-def _literal(template: str) -> str:
-    return "".join(literal for literal, _, _, _ in string.Formatter().parse(template))
-
-
-def _template_regex(template: str) -> re.Pattern:
-    """A message's template as a regular expression: its text literal (a capital first letter
-    allowed: the diagnosis capitalizes a finding that starts a sentence), each field ``.+?``."""
-    out = []
-    for literal, name, _, _ in string.Formatter().parse(template):
-        out.append(re.escape(literal))
-        if name is not None:
-            out.append(".+?")
-    return re.compile("".join(out), re.DOTALL | re.IGNORECASE)
-
-
-def _findings(feedback: str, lang: str) -> set[str]:
-    """The keys of the mistake-naming areas (:data:`FINDINGS`) whose template occurs in
-    ``feedback`` (templates of at least 12 literal characters: not a bare "{a}; {b}")."""
-    found = set()
-    for key, text in catalog(lang).items():
-        if key.startswith(FINDINGS) and len(_literal(text).strip()) >= 12 and \
-                _template_regex(text).search(feedback):
-            found.add(key)
-    return found
-
-
-def _exercises_of(path: Path) -> list[int]:
-    """The exercises whose functions the wrong file (alone, without the reference) defines."""
-    defined = {n.name for n in ast.parse(path.read_text(encoding="utf-8")).body
-               if isinstance(n, ast.FunctionDef)}
-    return sorted(n for n, funcs in exercise_functions(CHECKS_DIR).items() if funcs & defined)
-
-
-@pytest.fixture(scope="module")
-def corpus(tmp_path_factory) -> dict[str, dict[str, GradeResult]]:
-    """{file: {"ko": result, "en": result}}: each wrong file appended to the reference, graded
-    on the exercises of the functions it replaces, once per language."""
-    from lab.grading.grader import grade_class
-
-    folder = tmp_path_factory.mktemp("wrong")
-    reference = SOLUTION.read_text(encoding="utf-8")
-    by_exercises: dict[tuple[int, ...], list[Path]] = {}
-    for wrong in WRONG:
-        path = folder / wrong.name
-        path.write_text(reference + "\n\n" + wrong.read_text(encoding="utf-8"), encoding="utf-8")
-        by_exercises.setdefault(tuple(_exercises_of(wrong)), []).append(path)
-    out: dict[str, dict[str, GradeResult]] = {}
-    for exercises, paths in by_exercises.items():
-        for lang in ("ko", "en"):
-            for path, result in zip(paths, grade_class(paths, jobs=2, exercises=exercises,
-                                                       lang=lang), strict=True):
-                out.setdefault(path.stem, {})[lang] = result
-    return out
-
-
-@pytest.mark.parametrize("name", [p.stem for p in WRONG])
-def test_the_wrong_corpus_is_told_its_mistake_in_korean_and_in_english(corpus, name):
-    """Oracle: the catalogs (see the module doc). The same checks lose the same points in
-    both languages; the English feedback names a mistake of the diagnosis (an English
-    "diagnose.*" template, after "Likely mistake:") and the Korean feedback of the same check
-    names the same one in Korean (after "추정되는 실수:"), with none of the English labels."""
-    ko, en = corpus[name]["ko"], corpus[name]["en"]
-    assert ko.error is None and en.error is None, (ko.error, en.error)
-    assert [(c.score, c.status) for c in ko.checks] == [(c.score, c.status) for c in en.checks]
-    named = 0
-    for k, e in zip(ko.checks, en.checks, strict=True):
-        if e.passed or e.hidden:
-            continue
-        assert HANGUL.search(k.name) and HANGUL.search(k.output), (k.name, k.output)
-        for label in ("Expected:", "Received:", "Likely mistake:", "cases passed"):
-            assert label not in k.output, f"{name}, {k.name}: {label!r} in\n{k.output}"
-        english = _findings(e.output, "en")
-        if "Likely mistake:" in e.output:
-            assert english, f"{name}, {e.name}: no finding of the catalog in\n{e.output}"
-            assert "추정되는 실수:" in k.output, k.output
-        ko_catalog = catalog("ko")
-        missing = [key for key in sorted(english)
-                   if not _template_regex(ko_catalog[key]).search(k.output)]
-        assert not missing, f"{name}, {e.name}: {missing} not in the Korean feedback\n{k.output}"
-        named += bool(english)
-    assert named, f"{name}: no check names the mistake"
-    text = report.format_report(ko)  # the report in the result's language
-    assert "총점:" in text and "Total:" not in text
 
 
 # ---------------------------------------------------------------------------- self-check imports
