@@ -12,7 +12,7 @@ block of lines between two marker lines, inside the function it implements::
 
 :func:`release` writes the student version of every notebook of that folder: each block, the
 markers included, becomes one line at the block's indentation,
-``raise NotImplementedError("rot_x: your code here")``; code cells lose their outputs and
+``raise NotImplementedError("rot_x: 여기에 코드를 작성하세요")``; code cells lose their outputs and
 execution counts; the notebook's metadata keeps only ``kernelspec`` and ``language_info`` and
 each cell's metadata loses what a run leaves behind (``execution``, ``ExecuteTime``,
 ``collapsed``, ``scrolled``). Everything else (markdown, the other code cells, cell ids) is
@@ -97,7 +97,7 @@ _PACKAGE_DIR = Path(__file__).resolve().parent.parent
 #: The instructor versions of the exercise notebooks.
 EXERCISES_DIR = _PACKAGE_DIR.parent / "notebooks" / "exercises"
 #: What replaces a solution block (at the block's indentation).
-STUB = 'raise NotImplementedError("{name}: your code here")'
+STUB = 'raise NotImplementedError("{name}: 여기에 코드를 작성하세요")'
 #: The exercises' shared pages: copied as they are beside the student versions (release, pack)
 #: when the instructor folder has them; the exercises link them by these names.
 SHARED_PAGES = ("RULES.md",)
@@ -512,9 +512,9 @@ Colab 의 런타임이 새로 시작되면 업로드한 파일이 지워지므�
 
 ## 연습 문제 풀고 채점하기
 
-연습 노트북에서 `raise NotImplementedError("...: your code here")` 줄을 여러분의 코드로 바꾸고,
-함수마다 붙은 자가 점검(self-check) 셀로 MuJoCo 와 비교해 봅니다. 함수의 이름과 인자는 바꾸지
-마세요. 규칙은 `exercises/RULES.md` 에 한 번 정리되어 있습니다.
+연습 노트북에서 `raise NotImplementedError("...: 여기에 코드를 작성하세요")` 줄을 여러분의
+코드로 바꾸고, 함수마다 붙은 자가 점검(self-check) 셀로 MuJoCo 와 비교해 봅니다.
+함수의 이름과 인자는 바꾸지 마세요. 규칙은 `exercises/RULES.md` 에 한 번 정리되어 있습니다.
 
 노트북을 저장한 뒤, lab 을 설치한 환경(위의 `.venv`)을 켠 터미널에서, **그 노트북이 있는
 폴더**(`exercises/`)로 가서 채점합니다:

@@ -44,7 +44,7 @@ RULES = "RULES.md"
 
 _BEGIN = re.compile(r"^(\s*)### BEGIN SOLUTION\s*$")
 _END = re.compile(r"^\s*### END SOLUTION\s*$")
-_STUB = re.compile(r'^(\s*)raise NotImplementedError\("(\w+): your code here"\)$')
+_STUB = re.compile(r'^(\s*)raise NotImplementedError\("(\w+): 여기에 코드를 작성하세요"\)$')
 
 
 def solution_blocks(source: str) -> list[tuple[int, int, str]]:
@@ -279,13 +279,15 @@ def test_student_source_replaces_each_block_at_its_indentation():
               "    ### END SOLUTION\n")
     assert student_source(source) == (
         "import numpy as np\n\n\nclass K:\n    def m(self):\n"
-        '        raise NotImplementedError("m: your code here")\n\n\ndef f(x):\n'
-        '    def inner(y):\n        raise NotImplementedError("inner: your code here")\n\n'
-        '    raise NotImplementedError("f: your code here")\n')
+        '        raise NotImplementedError("m: 여기에 코드를 작성하세요")\n\n\ndef f(x):\n'
+        '    def inner(y):\n'
+        '        raise NotImplementedError("inner: 여기에 코드를 작성하세요")\n\n'
+        '    raise NotImplementedError("f: 여기에 코드를 작성하세요")\n')
     assert student_source("print(1)\n") == "print(1)\n"
     magic = "%matplotlib inline\n" + GOOD
-    assert student_source(magic) == ('%matplotlib inline\ndef f(x):\n'
-                                     '    raise NotImplementedError("f: your code here")\n')
+    assert student_source(magic) == (
+        '%matplotlib inline\ndef f(x):\n'
+        '    raise NotImplementedError("f: 여기에 코드를 작성하세요")\n')
 
 
 def test_release_notebook_leaves_its_input_alone():
