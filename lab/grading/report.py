@@ -592,11 +592,23 @@ def notes_of(result: GradeResult) -> str:
     return "; ".join(notes)
 
 
+#: What a spreadsheet reads as the start of a formula (OWASP's "CSV injection" list).
+FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+
+
+def csv_cell(text: str) -> str:
+    """``text`` as a gradebook cell a spreadsheet shows as text: a student's file named
+    ``=HYPERLINK(…).py`` (or a note quoting it) would otherwise be run as a formula when the
+    instructor opens the CSV; such a cell gets a leading apostrophe."""
+    return "'" + text if text.startswith(FORMULA_START) else text
+
+
 def gradebook_csv(results: Sequence[GradeResult]) -> str:
     """The class's gradebook as CSV: student, total, max, one column per exercise, status (a
     fixed English code, :data:`STATUS_CODES`), notes (in the language in use); one row per
-    submission, in the order given (names and notes one safe line each). An
-    exercise a submission was not graded on (it is for another one) is an empty cell."""
+    submission, in the order given (names and notes one safe line each, never the start of a
+    spreadsheet formula: :func:`csv_cell`). An exercise a submission was not graded on (it is
+    for another one) is an empty cell."""
     paths = [r.submission for r in results]
     exercises = exercises_of(results)
     buf = io.StringIO()
@@ -607,9 +619,10 @@ def gradebook_csv(results: Sequence[GradeResult]) -> str:
         graded = {c.exercise for c in r.checks}
         per = {n: format_points(sum(c.score for c in r.checks if c.exercise == n))
                if n in graded or not r.checks else "" for n in exercises}
-        w.writerow([safe_name(student_name(r.submission, paths)), format_points(r.score),
-                    format_points(r.max_score if r.checks else max_score),
-                    *(per[n] for n in exercises), status_of(r, code=True), notes_of(r)])
+        w.writerow([csv_cell(safe_name(student_name(r.submission, paths))),
+                    format_points(r.score), format_points(r.max_score if r.checks else max_score),
+                    *(per[n] for n in exercises), status_of(r, code=True),
+                    csv_cell(notes_of(r))])
     return buf.getvalue()
 
 

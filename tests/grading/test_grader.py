@@ -643,3 +643,15 @@ def test_validate_gradescope_rejects_what_gradescope_would(partial, change, mess
     change(data)
     with pytest.raises(ValueError, match=message):
         validate_gradescope(data)
+
+
+@pytest.mark.parametrize("name", ["=HYPERLINK(\"x\",\"y\")", "+1", "-1", "@SUM(A1)"])
+def test_a_file_named_like_a_formula_is_text_in_the_gradebook(name):
+    """Oracle: the spreadsheet rule (a cell starting with = + - @ is a formula, OWASP's CSV
+    injection): the student column and the notes start with an apostrophe, so the
+    instructor's spreadsheet shows the name instead of running it; a plain name is as it is."""
+    results = [GradeResult(submission=Path(f"{name}.py"), checks=[], error=f"{name} failed"),
+               GradeResult(submission=Path("kim.py"), checks=[], error="kim failed")]
+    rows = list(csv.DictReader(report.gradebook_csv(results).splitlines()))
+    assert rows[0]["student"] == "'" + name and rows[0]["notes"].startswith("'")
+    assert rows[1]["student"] == "kim"
