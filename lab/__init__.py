@@ -21,7 +21,7 @@ __version__ = "0.1.0"
 
 _SUBMODULES = frozenset(
     {"rotations", "transforms", "dh", "robots", "sim", "compare", "mjcf", "extract", "plots",
-     "render", "notebook", "testing"}
+     "render", "notebook", "fonts", "testing"}
 )
 
 

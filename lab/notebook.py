@@ -7,7 +7,7 @@ Every notebook of the lab starts with::
 
 which turns on inline figures (``%matplotlib inline``, so ``plt.show()`` shows figures in Jupyter
 even when ``MPLBACKEND=Agg``), sets numpy's printing (4 digits, no scientific notation for small
-numbers) and loads the Hangul font for figures (:func:`lab.plots.use_korean_font`). Then:
+numbers) and loads the Hangul font for figures (:func:`lab.fonts.use_korean_font`). Then:
 
 - :func:`show_render` shows one MuJoCo render (:func:`lab.render.render`) of a model at ``q``;
 - :func:`render_slider` shows one slider per joint; the render follows the sliders;
@@ -59,7 +59,7 @@ def setup() -> None:
             ip.run_line_magic("matplotlib", "inline")
             ip._kinematics_lab_inline = True
     np.set_printoptions(precision=4, suppress=True)
-    from lab.plots import use_korean_font
+    from lab.fonts import use_korean_font
 
     use_korean_font()
 

@@ -7,8 +7,9 @@ or more, labelled axes with units, titles and legends. Colours follow the lectur
 x red, y green, z blue. Angles are in radians, lengths in metres.
 
 :func:`save_all` writes every figure (PNG and SVG) and the gimbal-lock GIF; it is what
-``python -m lab plots`` runs. This is the only module of the lab that imports matplotlib, and
-``import lab`` does not import it.
+``python -m lab plots`` runs. Titles, labels and legends are in the student's language
+(:mod:`lab.locale`, Korean by default), drawn with the Hangul font of :mod:`lab.fonts`. Only this
+module and :mod:`lab.fonts` import matplotlib, and ``import lab`` imports neither.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 
 from lab.dh import Chain, format_angle
+from lab.fonts import KOREAN_FONT, LATIN_FAMILY, fit_fonts, korean_font_added
 from lab.locale import say
 from lab.rotations import (
     cardan_xyz_rates,
@@ -38,13 +40,9 @@ from lab.rotations import (
 from lab.transforms import check_transform
 
 __all__ = [
-    "KOREAN_FAMILY",
-    "LATIN_FAMILY",
     "animate_gimbal_lock",
     "dh_parameters",
     "draw_frame",
-    "fit_fonts",
-    "korean_font_path",
     "plot_cardan_rates",
     "plot_chain",
     "plot_dh_parameters",
@@ -53,7 +51,6 @@ __all__ = [
     "plot_gimbal_singular_values",
     "plot_workspace",
     "save_all",
-    "use_korean_font",
 ]
 
 #: Font sizes (pt) for slides; nothing is drawn smaller than 12 pt.
@@ -89,142 +86,6 @@ _GIMBALS = {
 
 
 # ---------------------------------------------------------------------------------------------
-# the Hangul font
-# ---------------------------------------------------------------------------------------------
-
-#: The font family for Hangul text, shipped as NanumGothic.ttf (SIL OFL) by the
-#: ``koreanize-matplotlib`` distribution, a dependency of the lab.
-KOREAN_FONT = "NanumGothic"
-#: The distribution that ships it, and the file's place in it (and its bold face's).
-KOREAN_FONT_DIST = "koreanize-matplotlib"
-KOREAN_FONT_FILE = "fonts/NanumGothic.ttf"
-KOREAN_BOLD_FILE = "fonts/NanumGothicBold.ttf"
-#: Two fallback lists of font families (matplotlib takes each glyph from the first family that
-#: has it, in plain text). Mathtext (any text with ``$…$``) draws its non-math part, and
-#: ``\mathdefault`` (the log axes' tick labels 10⁻¹), with the FIRST family alone, so:
-#: a text with Hangul is drawn with KOREAN_FAMILY (NanumGothic first: its Hangul, and Latin,
-#: digits, ψ φ ω; NanumGothic has no ϑ and no minus sign − U+2212, which then come from DejaVu
-#: Sans in plain text, but not in the non-math part of a mathtext string: write them as math
-#: there, ``$\vartheta$``, ``$-1$``); every other text, and every tick label, with
-#: LATIN_FAMILY (DejaVu Sans first: Greek, the minus sign). :func:`fit_fonts` chooses.
-KOREAN_FAMILY = [KOREAN_FONT, "DejaVu Sans"]
-LATIN_FAMILY = ["DejaVu Sans", KOREAN_FONT]
-#: The ``rcParams["figure.hooks"]`` entry :func:`use_korean_font` adds: every pyplot figure gets
-#: :func:`fit_fonts` before each drawing.
-FIGURE_HOOK = "lab.plots:korean_figure_hook"
-# the families fit_fonts may change (a family the caller chose stays)
-_DEFAULT_FAMILIES = (KOREAN_FAMILY, LATIN_FAMILY, ["sans-serif"], ["DejaVu Sans"])
-_HANGUL = re.compile("[\u1100-\u11ff\u3130-\u318f\uac00-\ud7af]")
-
-
-def korean_font_path() -> Path:
-    """The file NanumGothic.ttf of the installed ``koreanize-matplotlib``, found without
-    importing that package (its import needs ``distutils``, which Python 3.12 no longer has):
-    from its module spec's folder, else from the distribution's file list.
-
-    Raises ``RuntimeError`` saying what to install if the font is not there.
-    """
-    import importlib.metadata
-    import importlib.util
-
-    candidates = []
-    try:
-        spec = importlib.util.find_spec("koreanize_matplotlib")  # a top-level name: no import
-    except (ImportError, ValueError):
-        spec = None
-    if spec is not None and spec.submodule_search_locations:
-        candidates += [Path(d) / KOREAN_FONT_FILE for d in spec.submodule_search_locations]
-    try:
-        files = importlib.metadata.files(KOREAN_FONT_DIST) or []
-    except importlib.metadata.PackageNotFoundError:
-        files = []
-    candidates += [Path(f.locate()) for f in files if str(f).endswith("/NanumGothic.ttf")]
-    for path in candidates:
-        if path.is_file():
-            return path
-    raise RuntimeError(
-        f"the Hangul font {KOREAN_FONT} is missing: it ships with the Python package "
-        f"{KOREAN_FONT_DIST} (a dependency of the lab); install it with "
-        f"`pip install {KOREAN_FONT_DIST}` (or reinstall the lab: `pip install -e .`)")
-
-
-@functools.cache
-def _korean_font_added() -> bool:
-    """Add NanumGothic to matplotlib's font manager once; False if it is not installed (the
-    figures then draw their English or mathematical text as before)."""
-    from matplotlib import font_manager
-
-    try:
-        path = korean_font_path()
-    except RuntimeError:
-        return False
-    manager = font_manager.fontManager
-    if not any(f.name == KOREAN_FONT for f in manager.ttflist):
-        bold = path.parent.parent / KOREAN_BOLD_FILE
-        if bold.is_file():
-            # the family's Bold face, for bold labels (the DH frames' names); its file says
-            # weight 600, so a "bold" (700) text would log "Failed to find font weight bold"
-            manager.ttflist.append(font_manager.FontEntry(
-                fname=str(bold), name=KOREAN_FONT, style="normal", variant="normal",
-                weight=700, stretch="normal", size="scalable"))
-        manager.addfont(str(path))  # also clears the font manager's lookup cache
-    return True
-
-
-def use_korean_font() -> Path:
-    """Make matplotlib draw Hangul (idempotent): add NanumGothic (:func:`korean_font_path`, and
-    its bold face) to matplotlib's font manager, set ``rcParams["font.family"]`` to
-    :data:`KOREAN_FAMILY` and add :data:`FIGURE_HOOK` to ``rcParams["figure.hooks"]``, so that
-    every pyplot figure draws each text with the family it needs (:func:`fit_fonts`): Korean
-    titles and labels get their glyphs from NanumGothic, Greek letters and the minus sign (in
-    tick labels too) from DejaVu Sans; mathtext (``r"$\\vartheta$"``) keeps its own fonts.
-    Returns the font file.
-
-    ``lab.notebook.setup()`` calls it. Raises ``RuntimeError`` if the font is not installed.
-    """
-    path = korean_font_path()  # the clear error when it is missing
-    _korean_font_added()
-    mpl.rcParams["font.family"] = list(KOREAN_FAMILY)
-    hooks = list(mpl.rcParams["figure.hooks"])
-    if FIGURE_HOOK not in hooks:
-        mpl.rcParams["figure.hooks"] = [*hooks, FIGURE_HOOK]
-    return path
-
-
-def fit_fonts(fig) -> None:
-    """Give each text of ``fig`` the font family it needs: :data:`KOREAN_FAMILY` to a text with
-    Hangul, :data:`LATIN_FAMILY` to the others and to every tick label (texts whose family was
-    chosen by their maker, not the default, are left alone). Idempotent; cheap."""
-    from matplotlib.text import Text
-
-    if fig is None or not _korean_font_added():
-        return
-    for ax in fig.axes:
-        for axis in (ax.xaxis, ax.yaxis, getattr(ax, "zaxis", None)):
-            if axis is not None and axis._major_tick_kw.get("labelfontfamily") != LATIN_FAMILY:
-                axis.set_tick_params(which="both", labelfontfamily=list(LATIN_FAMILY))
-    for text in fig.findobj(Text):
-        family = list(text.get_fontfamily())
-        if family in _DEFAULT_FAMILIES:
-            want = KOREAN_FAMILY if _HANGUL.search(text.get_text()) else LATIN_FAMILY
-            if family != want:
-                text.set_fontfamily(list(want))
-
-
-def korean_figure_hook(fig) -> None:
-    """The ``figure.hooks`` function (:data:`FIGURE_HOOK`): :func:`fit_fonts` just before each
-    drawing of ``fig`` (its texts are known only then)."""
-    draw = fig.draw
-
-    @functools.wraps(draw)
-    def fitted_draw(renderer, *args, **kwargs):
-        fit_fonts(fig)
-        return draw(renderer, *args, **kwargs)
-
-    fig.draw = fitted_draw
-
-
-# ---------------------------------------------------------------------------------------------
 # helpers
 # ---------------------------------------------------------------------------------------------
 
@@ -238,7 +99,7 @@ def _slide_style():
     inline backend was being chosen) and inline display stops.
     """
     rc = dict(_RC)
-    if _korean_font_added():
+    if korean_font_added():
         rc["font.family"] = list(LATIN_FAMILY)  # fit_fonts gives Hangul texts KOREAN_FAMILY
     saved = {key: mpl.rcParams[key] for key in rc}
     mpl.rcParams.update(rc)
@@ -768,7 +629,7 @@ def _dh_table_text(fig, rows, ax) -> None:
     text = ("\n".join(lines).replace("-", "−")
             + "\n\n" + say("plots.dh_table_note"))
     x = 0.70 if ax.get_position().x1 < 0.9 else 0.02
-    family = ["DejaVu Sans Mono", KOREAN_FONT] if _korean_font_added() else "monospace"
+    family = ["DejaVu Sans Mono", KOREAN_FONT] if korean_font_added() else "monospace"
     fig.text(x, 0.5, text, family=family, fontsize=FONT["text"], va="center",
              ha="left", gid="dh_table",
              bbox={"boxstyle": "round,pad=0.5", "fc": "0.96", "ec": "0.6"})

@@ -102,7 +102,7 @@ def test_setup_is_idempotent_and_sets_printing_font_and_inline(executed):
     got = _json_line(_cell(executed, 0))
     assert got["precision"] == 4 and got["suppress"] is True
     assert got["family"] == ["NanumGothic", "DejaVu Sans"]
-    assert got["hooks"] == ["lab.plots:korean_figure_hook"]
+    assert got["hooks"] == ["lab.fonts:korean_figure_hook"]
     assert "inline" in got["backend"]  # %matplotlib inline, although MPLBACKEND=Agg
 
 

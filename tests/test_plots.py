@@ -36,6 +36,7 @@ from PIL import Image
 from lab import plots, robots
 from lab.__main__ import main
 from lab.compare import compare
+from lab.fonts import draw_messages
 from lab.locale import say, use
 from lab.rotations import (
     cardan_xyz_rates,
@@ -580,117 +581,6 @@ def test_cli_plots_writes_the_dh_parameter_figures(written):
 # ------------------------------------------------------------------ Hangul in the figures
 
 
-#: matplotlib's two ways of saying a glyph is missing: the text's warning "Glyph 44033 (…)
-#: missing from font(s) DejaVu Sans." and mathtext's logged "Font 'default' does not have a
-#: glyph for '\u2212' …".
-MISSING = re.compile(r"missing from font|does not have a glyph|Glyph \d+")
-
-
-def _draw_warnings(fig) -> list[str]:
-    """matplotlib's warnings and log messages (WARNING or worse) while ``fig`` is drawn into a
-    PNG."""
-    import logging
-    import warnings
-
-    records: list[str] = []
-
-    class _Keep(logging.Handler):
-        def emit(self, record):
-            records.append(record.getMessage())
-
-    handler = _Keep(logging.WARNING)
-    logger = logging.getLogger("matplotlib")
-    logger.addHandler(handler)
-    try:
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            fig.savefig(io.BytesIO(), format="png")
-    finally:
-        logger.removeHandler(handler)
-    return [str(w.message) for w in caught] + records
-
-
-def _missing(messages) -> list[str]:
-    return [m for m in messages if MISSING.search(m)]
-
-
-def _mixed_figure():
-    """Plain Hangul with ϑ and −, Hangul with mathtext, pure mathtext, log ticks 10⁻³ … 10²."""
-    fig, ax = plt.subplots(figsize=(4, 3))
-    ax.semilogy([-1, 0, 1], [1e-3, 2e-2, 3e2], label=r"오일러 Z-X-Z: $|\sin\vartheta|$")
-    ax.set_title("짐벌 잠금: ϑ → 0, ψ와 φ의 축이 일치, −1")
-    ax.set_xlabel(r"$\vartheta$ (rad), $\dot\psi = -\omega_y$, ϑ − ψ")
-    ax.set_ylabel(r"변화율 $|\dot\psi|$ (rad/s)")
-    ax.legend()
-    return fig
-
-
-def test_use_korean_font_draws_hangul_greek_math_and_minus_without_a_missing_glyph():
-    """Oracle: matplotlib's own missing-glyph messages while drawing (the text's warning, the
-    mathtext logger's): none after use_korean_font() for a figure with Hangul, Greek ϑ ψ φ ω,
-    minus signs, mathtext and log-axis ticks 10⁻¹ (\\mathdefault), plain and mixed; the same
-    figure with matplotlib's default font alone misses the Hangul (so the check can fail)."""
-    from matplotlib import font_manager
-
-    saved = {k: matplotlib.rcParams[k] for k in ("font.family", "figure.hooks")}
-    try:
-        matplotlib.rcParams["font.family"] = ["DejaVu Sans"]
-        without = _draw_warnings(_mixed_figure())
-        assert _missing(without), without
-        path = plots.use_korean_font()
-        assert plots.use_korean_font() == path  # idempotent
-        assert matplotlib.rcParams["font.family"] == ["NanumGothic", "DejaVu Sans"]
-        assert matplotlib.rcParams["figure.hooks"].count(plots.FIGURE_HOOK) == 1
-        assert sum(f.name == "NanumGothic" and f.weight == 400
-                   for f in font_manager.fontManager.ttflist) == 1
-        found = font_manager.findfont(font_manager.FontProperties(family="NanumGothic"),
-                                      fallback_to_default=False)
-        assert Path(found).name == "NanumGothic.ttf"
-        fig = _mixed_figure()
-        warned = _draw_warnings(fig)
-        assert not _missing(warned), warned
-        # each text got the family it needs: Hangul ones NanumGothic first, others DejaVu first
-        ax = fig.axes[0]
-        assert list(ax.title.get_fontfamily()) == plots.KOREAN_FAMILY
-        assert list(ax.xaxis.label.get_fontfamily()) == plots.LATIN_FAMILY
-        assert list(ax.get_yticklabels()[0].get_fontfamily()) == plots.LATIN_FAMILY
-    finally:
-        matplotlib.rcParams.update(saved)
-
-
-def test_the_font_is_found_without_importing_koreanize_matplotlib():
-    """Oracle: importlib.metadata's file list of the distribution, and sys.modules of a fresh
-    interpreter (importing that package needs distutils, gone in Python 3.12)."""
-    import importlib.metadata
-    import subprocess
-    import sys
-
-    path = plots.korean_font_path()
-    files = {Path(f.locate()).resolve() for f in importlib.metadata.files("koreanize-matplotlib")}
-    assert path.resolve() in files and path.name == "NanumGothic.ttf"
-    code = ("import sys; from lab import plots; plots.use_korean_font(); "
-            "print('koreanize_matplotlib' in sys.modules)")
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          timeout=120, cwd=Path(__file__).parent)
-    assert proc.returncode == 0, proc.stderr
-    assert proc.stdout.strip() == "False"
-
-
-def test_a_missing_font_is_a_clear_error(monkeypatch):
-    import importlib.metadata
-    import importlib.util
-
-    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None)
-
-    def no_dist(name):
-        raise importlib.metadata.PackageNotFoundError(name)
-
-    monkeypatch.setattr(importlib.metadata, "files", no_dist)
-    with pytest.raises(RuntimeError, match=r"NanumGothic is missing.*pip install "
-                                           r"koreanize-matplotlib"):
-        plots.korean_font_path()
-
-
 def test_the_notebooks_figures_are_korean_and_miss_no_glyph():
     """Oracle: matplotlib's missing-glyph warning while drawing each figure the notebooks use
     (grep notebooks/*.ipynb: plot_chain, plot_euler_rates, plot_cardan_rates,
@@ -704,11 +594,11 @@ def test_the_notebooks_figures_are_korean_and_miss_no_glyph():
     for name, fig in figures.items():
         titles = " ".join(ax.get_title() for ax in fig.axes)
         assert hangul.search(titles), (name, titles)
-        warned = _draw_warnings(fig)
+        warned = draw_messages(fig)
         assert not warned, (name, warned)  # no missing glyph, nor any other complaint
     _, ax = plt.subplots()  # made with the default font, before the call
     fig = plots.plot_euler_rates(ax=ax)
-    assert not _draw_warnings(fig)
+    assert not draw_messages(fig)
     with use("en"):
         english = plots.plot_euler_rates()
     assert not hangul.search(english.axes[0].get_title())
