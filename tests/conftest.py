@@ -36,6 +36,11 @@ def _group(item) -> str:
     return "nobody" if name in NOBODY_GROUP else name
 
 
+def pytest_configure(config):
+    # pytest-xdist registers it too; this keeps --strict-markers happy without the plugin
+    config.addinivalue_line("markers", "xdist_group(name): tests that share one xdist worker")
+
+
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
     """Under ``pytest -n N --dist loadgroup`` (``make test``): each test file is one group, run
