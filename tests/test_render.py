@@ -27,7 +27,7 @@ from PIL import Image
 from lab import render as render_module
 from lab import robots
 from lab.__main__ import main
-from lab.render import free_camera, render, save_png
+from lab.render import free_camera, project, render, save_png
 
 RRR = robots.model_path("rrr")
 
@@ -181,9 +181,10 @@ def test_free_camera_looks_at_the_model(camera):
 
 
 def _project(model_path, q, camera, points, width=640, height=480):
-    """Oracle: MuJoCo's own camera. Pixel (column, row) of world points, from the OpenGL
-    cameras mjv_updateScene builds (their pose and frustum; mjr_render draws a mono picture
-    from their average, mjv_averageCamera)."""
+    """Pixel (column, row) of world points at ``q``: :func:`lab.render.project` on the scene
+    mjv_updateScene builds (the OpenGL cameras' pose and frustum; mjr_render draws a mono
+    picture from their average). Held to MuJoCo's own pixels by
+    test_projection_oracle_finds_the_robot_where_mujoco_draws_it."""
     import mujoco
 
     from lab.sim import Sim
@@ -195,23 +196,7 @@ def _project(model_path, q, camera, points, width=640, height=480):
     scene = mujoco.MjvScene(m, maxgeom=1000)
     mujoco.mjv_updateScene(m, d, mujoco.MjvOption(), None, camera,
                            mujoco.mjtCatBit.mjCAT_ALL, scene)
-    # mono rendering uses the average of the two eyes (each is ipd/2 beside the head)
-    cam = mujoco.mjv_averageCamera(scene.camera[0], scene.camera[1])
-    forward, up = np.array(cam.forward), np.array(cam.up)
-    right = np.cross(forward, up)
-    half_h = 0.5 * (cam.frustum_top - cam.frustum_bottom)
-    centre_y = 0.5 * (cam.frustum_top + cam.frustum_bottom)
-    half_w = half_h * width / height
-    out = []
-    for p in np.atleast_2d(points):
-        rel = p - np.array(cam.pos)
-        depth = rel @ forward
-        x = (rel @ right) * cam.frustum_near / depth
-        y = (rel @ up) * cam.frustum_near / depth
-        u = (x - cam.frustum_center) / half_w
-        v = (y - centre_y) / half_h
-        out.append(((u + 1) / 2 * width, (1 - v) / 2 * height))
-    return np.array(out)
+    return project(scene, np.atleast_2d(points), width, height)
 
 
 def _mujoco_data(model_path, q):
@@ -450,7 +435,7 @@ def test_covering_camera_sees_every_configuration():
     every site of every configuration lies inside the picture."""
     import mujoco
 
-    from lab.render import covering_camera, project
+    from lab.render import covering_camera
 
     qs = np.array([[q1, -0.8, 1.2] for q1 in np.linspace(-math.pi, math.pi, 7)])
     cam = covering_camera(RRR, qs)
