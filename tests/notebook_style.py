@@ -6,7 +6,8 @@ print the offending piece.
 
 - :func:`predict_prompts`: the predict-then-check moments, markdown cells tagged ``predict``
   that start with "**예측해 보세요.**", each followed by the code cell that reveals the answer;
-- :func:`render_outputs`: outputs marked as MuJoCo renders by :mod:`lab.notebook`;
+- the MuJoCo renders are counted by :func:`lab.notebook.find_renders` (the marker is that
+  module's);
 - :func:`hangul_share`: the share of Hangul among the letters the notebook prints, code names
   aside;
 - :func:`glyph_warnings`: matplotlib's "Glyph … missing from font(s)" in any output;
@@ -26,8 +27,6 @@ PREDICT_TAG = "predict"
 PREDICT_MARK = "**예측해 보세요.**"
 QUESTIONS_TAG = "questions"
 QUESTIONS_MARK = "**생각해 볼 문제**"
-#: The display_data metadata key lab.notebook puts on every MuJoCo render it shows.
-RENDER_KEY = "kinematics_lab"
 
 #: Latin words that are names, not English text (counted as neither Hangul nor Latin).
 NAMES = frozenset({"MuJoCo", "DH", "Denavit", "Hartenberg", "numpy", "NumPy", "lab", "Euler",
@@ -81,13 +80,6 @@ def _outputs(nb):
     for model in state.get("state", {}).values():
         for out in model.get("state", {}).get("outputs", []) or []:
             yield None, out
-
-
-def render_outputs(nb) -> list[int | None]:
-    """Cell index of every output marked as a MuJoCo render (None: inside a widget)."""
-    return [k for k, out in _outputs(nb)
-            if out.get("output_type") in ("display_data", "execute_result")
-            and RENDER_KEY in (out.get("metadata") or {})]
 
 
 def printed_text(nb) -> str:

@@ -29,6 +29,8 @@ from nbclient.exceptions import CellTimeoutError
 from nbformat.v4 import new_code_cell, new_notebook
 from notebook_runner import SLICE, _Channel, errors, run_notebook
 
+from lab.notebook import find_renders
+
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 ALL_NOTEBOOKS = sorted((ROOT / "notebooks").rglob("*.ipynb"))
@@ -120,7 +122,7 @@ def test_lecture_notebook_asks_to_predict_before_it_checks(path):
 def test_lecture_notebook_shows_mujoco(path, executed):
     """Oracle: the executed notebook's outputs. At least one picture marked as a MuJoCo render
     by lab.notebook (its display metadata), so the student sees the model it checks against."""
-    assert style.render_outputs(executed(path))
+    assert find_renders(executed(path))
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS + EXERCISES, ids=_id)

@@ -383,4 +383,6 @@ def test_lecture_notebook_runs_with_the_installed_lab(kernel, empty, name):
     assert not errors
     import notebook_style as style
 
-    assert style.render_outputs(nb) and not style.glyph_warnings(nb)
+    from lab.notebook import find_renders
+
+    assert find_renders(nb) and not style.glyph_warnings(nb)
