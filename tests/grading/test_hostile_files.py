@@ -28,8 +28,8 @@ from hypothesis import strategies as st
 from lab.__main__ import main
 from lab.grading import grader, report
 from lab.grading.grader import ChecksError, GraderError, grade
+from lab.grading.isolation.sandbox import Limits
 from lab.grading.report import validate_gradescope
-from lab.grading.sandbox import Limits
 from lab.grading.source import MAX_BYTES
 
 pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback

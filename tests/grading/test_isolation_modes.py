@@ -29,8 +29,8 @@ from pathlib import Path
 
 import pytest
 
-from lab.grading import permissions
-from lab.grading.sandbox import _become_subreaper
+from lab.grading.isolation import permissions
+from lab.grading.isolation.sandbox import _become_subreaper
 
 pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
 

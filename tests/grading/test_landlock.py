@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from lab.grading import landlock
+from lab.grading.isolation import landlock
 
 ABI = landlock.abi_version()
 needs_landlock = pytest.mark.skipif(ABI < 1, reason="this kernel offers no Landlock")

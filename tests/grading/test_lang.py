@@ -282,8 +282,8 @@ def test_every_sandbox_message_is_put_in_the_language_in_use():
     unknown message is shown as it is."""
     from lab.grading.plugin import _SANDBOX, _sandbox_text
 
-    sandbox = "".join((GRADING / n).read_text(encoding="utf-8") for n in ("sandbox.py",
-                                                                          "worker.py"))
+    sandbox = "".join((GRADING / "isolation" / n).read_text(encoding="utf-8")
+                      for n in ("sandbox.py", "worker.py"))
     sandbox = re.sub(r'"\s*\n\s*f?"', "", sandbox)  # implicitly joined string literals
     en, ko = catalog("en"), catalog("ko")
     for _, key in _SANDBOX:

@@ -17,7 +17,7 @@ import textwrap
 
 import pytest
 
-from lab.grading.sandbox import LAYERS_ENV, Limits, StudentProcess
+from lab.grading.isolation.sandbox import LAYERS_ENV, Limits, StudentProcess
 from lab.grading.source import load_submission
 
 CODE = """\
@@ -97,7 +97,7 @@ def test_the_private_tmp_is_bounded_and_invisible_outside(sub, inside):
                     reason="dropping CAP_SYS_ADMIN needs root and capsh")
 def test_without_cap_sys_admin_no_namespace_is_claimed(sub):
     script = textwrap.dedent(f"""
-        from lab.grading.sandbox import StudentProcess
+        from lab.grading.isolation.sandbox import StudentProcess
         from lab.grading.source import load_submission
         with StudentProcess(load_submission({str(sub.path)!r})) as s:
             print(",".join(s.measures)); print(int(s.call("view")[0] == 1))

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from lab.grading import permissions
+from lab.grading.isolation import permissions
 
 
 def _mode(path) -> int:

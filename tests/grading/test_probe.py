@@ -18,8 +18,8 @@ from pathlib import Path
 
 import pytest
 
-from lab.grading import landlock, probe
-from lab.grading.sandbox import LAYERS_ENV
+from lab.grading.isolation import landlock, probe
+from lab.grading.isolation.sandbox import LAYERS_ENV
 
 ROOT = os.geteuid() == 0
 HAS_LANDLOCK = landlock.abi_version() >= 1

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lab.grading.sandbox import MAX_NUMBERS, Limits, StudentError, StudentProcess
+from lab.grading.isolation.sandbox import MAX_NUMBERS, Limits, StudentError, StudentProcess
 from lab.grading.source import load_submission
 from lab.rotations import rot_x as A_x
 from lab.rotations import rot_y as A_y
