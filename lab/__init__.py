@@ -8,6 +8,8 @@ errata page ``notebooks/errata.md`` says what the lab does instead):
 - :mod:`lab.dh`: Denavit-Hartenberg link transforms and chains;
 - :mod:`lab.robots`: the gallery of DH tables (the lecture's RRR first);
 - :mod:`lab.sim`: the MuJoCo bridge; :mod:`lab.compare`: DH against MuJoCo, frame by frame.
+- :mod:`lab.jacobian`: the geometric Jacobian from the DH frames; :mod:`lab.ik`: inverse
+  kinematics (the RRR in closed form, Newton and DLS for any chain).
 
 ``import lab`` is light: it imports nothing, and each submodule is loaded on first use, so
 MuJoCo and matplotlib are only imported by the code that needs them.
@@ -21,7 +23,7 @@ __version__ = "0.1.0"
 
 _SUBMODULES = frozenset(
     {"rotations", "transforms", "dh", "robots", "sim", "compare", "mjcf", "extract", "plots",
-     "render", "notebook", "fonts", "testing"}
+     "render", "notebook", "fonts", "testing", "jacobian", "ik", "ik_check", "plots_velocity"}
 )
 
 
