@@ -21,7 +21,7 @@ from pathlib import Path
 import matplotlib as mpl
 
 __all__ = ["FIGURE_HOOK", "KOREAN_FAMILY", "KOREAN_FONT", "LATIN_FAMILY", "MISSING_GLYPH",
-           "draw_messages", "fit_fonts", "korean_figure_hook", "korean_font_added",
+           "draw_messages", "fit_fonts", "greek_as_math", "korean_figure_hook", "korean_font_added",
            "korean_font_path", "missing_glyphs", "use_korean_font"]
 
 
@@ -35,11 +35,13 @@ KOREAN_BOLD_FILE = "fonts/NanumGothicBold.ttf"
 #: Two fallback lists of font families (matplotlib takes each glyph from the first family that
 #: has it, in plain text). Mathtext (any text with ``$…$``) draws its non-math part, and
 #: ``\mathdefault`` (the log axes' tick labels 10⁻¹), with the FIRST family alone, so:
-#: a text with Hangul is drawn with KOREAN_FAMILY (NanumGothic first: its Hangul, and Latin,
-#: digits, ψ φ ω; NanumGothic has no ϑ and no minus sign − U+2212, which then come from DejaVu
-#: Sans in plain text, but not in the non-math part of a mathtext string: write them as math
-#: there, ``$\vartheta$``, ``$-1$``); every other text, and every tick label, with
-#: LATIN_FAMILY (DejaVu Sans first: Greek, the minus sign). :func:`fit_fonts` chooses.
+#: a text with Hangul is drawn with KOREAN_FAMILY (NanumGothic first: its Hangul, Latin and
+#: digits; NanumGothic has no ϑ and no minus sign − U+2212, which then come from DejaVu Sans
+#: in plain text, but not in the non-math part of a mathtext string: write them as math there,
+#: ``$\vartheta$``, ``$-1$``; its ψ φ ω are narrow, so a Korean text with Greek letters is
+#: drawn with LATIN_FAMILY, or its Greek written as math); every other text, and every tick
+#: label, with LATIN_FAMILY (DejaVu Sans first: Greek, the minus sign). :func:`fit_fonts`
+#: chooses.
 KOREAN_FAMILY = [KOREAN_FONT, "DejaVu Sans"]
 LATIN_FAMILY = ["DejaVu Sans", KOREAN_FONT]
 #: The ``rcParams["figure.hooks"]`` entry :func:`use_korean_font` adds: every pyplot figure gets
@@ -48,6 +50,8 @@ FIGURE_HOOK = "lab.fonts:korean_figure_hook"
 # the families fit_fonts may change (a family the caller chose stays)
 _DEFAULT_FAMILIES = (KOREAN_FAMILY, LATIN_FAMILY, ["sans-serif"], ["DejaVu Sans"])
 _HANGUL = re.compile("[\u1100-\u11ff\u3130-\u318f\uac00-\ud7af]")
+#: Greek letters (and ϑ ϕ ϖ …): NanumGothic has them, narrow; DejaVu Sans at full width.
+_GREEK = re.compile("[\u0391-\u03a9\u03b1-\u03c9\u03d1\u03d5]")
 
 
 def korean_font_path() -> Path:
@@ -127,7 +131,11 @@ def use_korean_font() -> Path:
 def fit_fonts(fig) -> None:
     """Give each text of ``fig`` the font family it needs: :data:`KOREAN_FAMILY` to a text with
     Hangul, :data:`LATIN_FAMILY` to the others and to every tick label (texts whose family was
-    chosen by their maker, not the default, are left alone). Idempotent; cheap."""
+    chosen by their maker, not the default, are left alone). Greek letters keep the size of
+    the text around them: NanumGothic's are narrow, so a plain Korean text with Greek gets
+    :data:`LATIN_FAMILY` (Latin and Greek from DejaVu Sans, Hangul from NanumGothic), and in a
+    Korean mathtext string the Greek letters outside ``$…$`` become upright math
+    (:func:`greek_as_math`). Idempotent; cheap."""
     from matplotlib.text import Text
 
     if fig is None or not korean_font_added():
@@ -138,10 +146,57 @@ def fit_fonts(fig) -> None:
                 axis.set_tick_params(which="both", labelfontfamily=list(LATIN_FAMILY))
     for text in fig.findobj(Text):
         family = list(text.get_fontfamily())
-        if family in _DEFAULT_FAMILIES:
-            want = KOREAN_FAMILY if _HANGUL.search(text.get_text()) else LATIN_FAMILY
-            if family != want:
-                text.set_fontfamily(list(want))
+        if family not in _DEFAULT_FAMILIES:
+            continue
+        string = text.get_text()
+        if _HANGUL.search(string) and _GREEK.search(string):
+            if _is_math(string):  # its plain part is drawn with the first family alone
+                string = greek_as_math(string)
+                text.set_text(string)
+            else:
+                want = LATIN_FAMILY  # Greek from DejaVu Sans, Hangul falls back to Nanum
+                if family != want:
+                    text.set_fontfamily(list(want))
+                continue
+        want = KOREAN_FAMILY if _HANGUL.search(string) else LATIN_FAMILY
+        if family != want:
+            text.set_fontfamily(list(want))
+
+
+def _is_math(string: str) -> bool:
+    """Whether matplotlib draws ``string`` as mathtext: an even, non-zero number of unescaped
+    dollar signs (matplotlib's own rule, ``Text._preprocess_math``)."""
+    n = len(re.findall(r"(?<!\\)\$", string))
+    return n > 0 and n % 2 == 0
+
+
+def greek_as_math(string: str) -> str:
+    """``string`` with every Greek letter outside ``$…$`` written as upright mathtext
+    (``ω`` -> ``$\\mathrm{\\omega}$``): the plain part of a mathtext string is drawn with
+    its first font family alone, NanumGothic for a Korean text, whose Greek letters are narrow
+    (its ω is 7/12 of DejaVu Sans's width); mathtext draws them at the text's size from its
+    own fonts. Letters without a mathtext name are left as they are."""
+    parts = re.split(r"((?<!\\)\$.*?(?<!\\)\$)", string)
+    for k in range(0, len(parts), 2):  # the parts outside math
+        parts[k] = _GREEK.sub(lambda m: _greek_tex(m.group()), parts[k])
+    return "".join(parts)
+
+
+def _greek_tex(char: str) -> str:
+    name = _greek_names().get(char)
+    return rf"$\mathrm{{\{name}}}$" if name else char
+
+
+@functools.cache
+def _greek_names() -> dict[str, str]:
+    """Greek letter -> its mathtext name (φ -> "varphi", ϕ -> "phi"), from matplotlib's table."""
+    from matplotlib._mathtext_data import tex2uni
+
+    names: dict[str, str] = {}
+    for name, code in sorted(tex2uni.items(), key=lambda kv: len(kv[0])):
+        if _GREEK.fullmatch(chr(code)) and name.isalpha():
+            names.setdefault(chr(code), name)
+    return names
 
 
 def korean_figure_hook(fig) -> None:
