@@ -6,15 +6,18 @@
 
 so for a target p = (x, y, z):
 
-- the shoulder: ρ = ±√(x² + y²), q1 = atan2(y, x) for ρ > 0 (P in front of the arm) or q1 + π
-  for ρ < 0 (the arm turned round and leaning back over its shoulder);
+- the shoulder: ρ = ±√(x² + y²), q1 = atan2(y, x) for ρ > 0 (P in front of the shoulder) or
+  q1 + π for ρ < 0 (the shoulder turned round: x_1 points away from P);
 - the elbow: in the arm's plane (ρ, h) with h = −z, the two links l and l3 form a triangle with
   |p|² = x² + y² + z² = l² + l3² + 2 l l3 c3 (the law of cosines), so c3 = (|p|² − l² − l3²) /
   (2 l l3) and q3 = ±atan2(√(1 − c3²), c3) (the two elbow branches);
 - then q2 = atan2(h, ρ) − atan2(l3 s3, l + l3 c3).
 
 Two shoulders × two elbows make four solutions inside the workspace, the shell
-|l − l3| ≤ |p| ≤ l + l3. The degenerate cases are named, never dropped (:class:`IKSolutions`):
+|l − l3| ≤ |p| ≤ l + l3. Because joint 2's axis meets joint 1's, a back solution
+(q1 + π, π − q2, −q3) places the elbow and P where the front one (q1, q2, q3) does, with the
+links turned over about the upper arm (their z axes reversed): four joint solutions, two
+elbow positions. The degenerate cases are named, never dropped (:class:`IKSolutions`):
 on its boundary the elbow branches coincide (s3 = 0); on the z_0 axis (x = y = 0) the shoulder
 angle q1 is free, a whole circle of solutions, of which the rows with q1 = 0 are returned;
 outside the shell there is none.
