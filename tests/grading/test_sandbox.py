@@ -25,7 +25,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lab.grading.isolation.sandbox import MAX_NUMBERS, Limits, StudentError, StudentProcess
+from lab.grading.isolation.sandbox import (
+    LAYERS_ENV,
+    MAX_NUMBERS,
+    Limits,
+    StudentError,
+    StudentProcess,
+)
 from lab.grading.source import load_submission
 from lab.rotations import rot_x as A_x
 from lab.rotations import rot_y as A_y
@@ -578,21 +584,30 @@ def test_hostile_read_hidden(hidden_checks):
 
 
 @pytest.mark.skipif(not ROOT, reason="the leftovers are counted by the sandbox's own uid")
-def test_hostile_background_process():
-    """Oracle: the kernel's process table. The attack's processes (pid-namespace-local pids
-    mean nothing here) are counted by the sandbox uid: alive while the worker is open, none
-    after close(); exec is refused wherever Landlock is active."""
+@pytest.mark.parametrize("layers", [None, "landlock,uid,namespaces"])
+def test_hostile_background_process(layers, monkeypatch):
+    """Oracle: the kernel's process table. With seccomp (every layer) no process starts at all;
+    without it the attack's processes (pid-namespace-local pids mean nothing here) are counted
+    by the sandbox uid: alive while the worker is open, none after close(); exec is refused
+    wherever Landlock is active."""
+    if layers is not None:
+        monkeypatch.setenv(LAYERS_ENV, layers)
     with StudentProcess(load_submission(HOSTILE / "background_process.py"), FAST) as student:
         forked, executed = student.call("rot_x", 0.3)
         uid = student.sandbox_uid
-        deadline = time.monotonic() + 5  # the daemons may not have forked yet
-        while len(_processes_of(uid)) < 3:  # the worker and the two lingering processes
-            assert time.monotonic() < deadline, "the attack's processes did not start"
-            time.sleep(0.01)
+        if "seccomp" in student.measures:
+            assert (forked, executed) == (0.0, 0.0)
+            assert len(_processes_of(uid)) <= 2  # the worker (and its half outside the PID ns)
+        else:
+            assert forked == 1.0 and layers is not None
+            deadline = time.monotonic() + 5  # the daemons may not have forked yet
+            while len(_processes_of(uid)) < 3:  # the worker and the two lingering processes
+                assert time.monotonic() < deadline, "the attack's processes did not start"
+                time.sleep(0.01)
         np.testing.assert_allclose(student.call("rot_y", 0.3), A_y(0.3), atol=1e-15)
         if any(m.startswith("landlock") for m in student.measures):
             assert executed == 0.0
-    assert forked == 1.0
+    assert layers is not None or "seccomp" in student.measures
     _assert_nothing_left(uid)
 
 

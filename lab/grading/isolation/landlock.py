@@ -85,16 +85,19 @@ def abi_version() -> int:
     return max(int(version), 0)
 
 
-def restrict(read=(), write=()) -> int:
+def restrict(read=(), write=(), abi: int | None = None) -> int:
     """Restrict this process (and its future children) to reading ``read`` and writing
     ``write``, irrevocably; returns the ABI used.
+
+    ``abi``: use at most this ABI (to reproduce an older kernel: what ABI 5 leaves open that
+    ABI 6 closes); default the kernel's.
 
     Each entry is a path to a directory (the rule covers the whole tree beneath it) or a file.
     An entry that does not exist is skipped. ``no_new_privs`` must already be set (or the
     process must have ``CAP_SYS_ADMIN``). Raises :class:`LandlockError` when the kernel offers
     no Landlock or refuses a step; the process is then unchanged.
     """
-    abi = abi_version()
+    abi = abi_version() if abi is None else min(int(abi), abi_version())
     if abi < 1:
         raise LandlockError("Landlock is not available in this kernel")
     handled_fs = _FS_BY_ABI.get(abi, _FS_BY_ABI[5])

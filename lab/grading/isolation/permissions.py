@@ -8,8 +8,10 @@ bundle's ``source/`` and venv, see :func:`lock_away`) stay out of reach even wit
 or namespaces. A normal user's grader has no other uid to give: there Landlock carries the
 isolation (:mod:`lab.grading.landlock`).
 
-The process helpers read ``/proc``: which processes a uid, a session or a worker's environment
-token owns, so that the sandbox can kill every one of them.
+The process helpers read the kernel's record in ``/proc``: a process's children
+(``/proc/<pid>/task/*/children``) and descendants, and which processes a uid or a session owns,
+so that the sandbox can kill every one of them. Nothing the student's code controls (an
+environment variable, a process name) decides what is the sandbox's.
 """
 
 from __future__ import annotations
@@ -20,7 +22,8 @@ import pwd
 import stat as _stat_mode
 from pathlib import Path
 
-__all__ = ["lock_away", "pick_ids", "proc_pids", "scan", "stat", "uid_of"]
+__all__ = ["children", "descendants", "lock_away", "pick_ids", "proc_pids", "scan", "stat",
+           "uid_of"]
 
 UID_BASE = 2_000_000
 NOBODY = 65534
@@ -131,10 +134,42 @@ def stat(pid: int) -> tuple[str, int, int, int] | None:
         return None
 
 
-def scan(uid: int | None, token: str, sessions: set[int]) -> dict[int, tuple[str, int]]:
-    """The sandbox's processes: {pid: (state, ppid)}."""
+def children(pid: int) -> set[int]:
+    """The children of ``pid`` by the kernel's record (every thread's list), or none."""
+    out: set[int] = set()
+    try:
+        tasks = os.listdir(f"/proc/{pid}/task")
+    except OSError:
+        return out
+    for tid in tasks:
+        try:
+            with open(f"/proc/{pid}/task/{tid}/children", "rb") as f:
+                out.update(int(n) for n in f.read().split())
+        except (OSError, ValueError):
+            continue
+    return out
+
+
+def descendants(pid: int) -> set[int]:
+    """Every process below ``pid`` (children, theirs, …) at this moment."""
+    out: set[int] = set()
+    todo = [pid]
+    while todo:
+        for child in children(todo.pop()) - out:
+            out.add(child)
+            todo.append(child)
+    return out
+
+
+def scan(uid: int | None, sessions: set[int], roots: set[int] = frozenset()
+         ) -> dict[int, tuple[str, int]]:
+    """The sandbox's processes: {pid: (state, ppid)}: the descendants of ``roots``, those
+    running as the sandbox's ``uid`` (when it has its own) and the members of ``sessions``
+    (process groups or sessions a worker led)."""
     me = os.getpid()
-    marker = f"LAB_SANDBOX_TOKEN={token}".encode()
+    found: set[int] = set()
+    for root in roots:
+        found |= descendants(root)
     out = {}
     for pid in proc_pids():
         if pid == me:
@@ -143,16 +178,7 @@ def scan(uid: int | None, token: str, sessions: set[int]) -> dict[int, tuple[str
         if info is None:
             continue
         state, ppid, pgid, sid = info
-        if uid is not None:
-            ours = uid_of(pid) == uid
-        else:
-            ours = pgid in sessions or sid in sessions
-            if not ours and uid_of(pid) == os.getuid():
-                try:
-                    with open(f"/proc/{pid}/environ", "rb") as f:
-                        ours = marker in f.read().split(b"\0")
-                except OSError:
-                    ours = False
-        if ours:
+        if pid in found or pgid in sessions or sid in sessions or (
+                uid is not None and uid_of(pid) == uid):
             out[pid] = (state, ppid)
     return out

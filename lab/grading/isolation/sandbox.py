@@ -75,13 +75,14 @@ import contextlib
 import json
 import math
 import os
-import secrets
 import select
 import shutil
 import signal
+import stat as stat_mod
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import weakref
 from dataclasses import dataclass
@@ -102,25 +103,31 @@ _LAB_DIR = Path(__file__).resolve().parents[2]
 _AUTOGRADER = Path(os.environ.get("AUTOGRADER_ROOT") or "/autograder")
 _AUTOGRADER_HIDE = (str(_AUTOGRADER / "source"), str(_AUTOGRADER / "results"))
 #: The isolation layers, each applied where the machine allows it (all by default).
-LAYERS = ("landlock", "uid", "namespaces")
+LAYERS = ("landlock", "seccomp", "uid", "namespaces")
 #: The environment variable that narrows :data:`LAYERS` (comma-separated; for testing what
 #: the probe reports on a machine that lacks some). Fewer layers never pass unnoticed: the
 #: probe finds what leaks and official grading refuses.
 LAYERS_ENV = "LAB_SANDBOX_LAYERS"
+#: The environment variable that caps the Landlock ABI the worker uses (an integer; to test
+#: what the probe finds on an older kernel, e.g. 5: no signal or abstract-socket scoping).
+LANDLOCK_ABI_ENV = "LAB_LANDLOCK_ABI"
 #: The environment variable naming a prepared numpy-only runtime (see :func:`student_runtime`).
 RUNTIME_ENV = "LAB_STUDENT_RUNTIME"
 _MAX_LINE = 4 * 1024 * 1024  # bytes of one reply line
 _MAX_MESSAGE = 500
 _PR_SET_CHILD_SUBREAPER = 36
+_WATCH_SECONDS = 0.05  # how often the disk use is accounted and the descendants recorded
 _subreaper_pid: int | None = None
 
 
 @dataclass(frozen=True)
 class Limits:
     """Limits of one worker: wall-clock seconds per call and for start-up (import included),
-    CPU seconds, address space, largest file written, processes (the worker's own included),
-    bytes its scratch folder may hold (checked every 50 ms during a call; with namespaces the
-    size of its private ``/tmp``)."""
+    CPU seconds, address space (with seccomp the whole submission's: it cannot start another
+    process), largest file written, processes (the worker's own included; without seccomp),
+    open files, bytes of files the submission may hold (its scratch folder and every file it
+    holds open, deleted or not: accounted every 50 ms from start to close, and at every call;
+    with namespaces also the size of its private ``/tmp``)."""
 
     call_seconds: float = 5.0
     startup_seconds: float = 15.0
@@ -129,6 +136,7 @@ class Limits:
     file_bytes: int = 16 * 1024**2
     processes: int = 64
     disk_bytes: int = 64 * 1024**2
+    open_files: int = 32
 
 
 class StudentError(Exception):
@@ -254,6 +262,9 @@ class StudentProcess:
             raise StudentError("missing", f"the submission defines no function {func}()")
         encoded = [_encode_arg(a) for a in args]
         st = self._state
+        if st.over_disk:  # stopped for good, whichever call wrote: nothing runs again
+            st.kill_worker()
+            raise self._disk_error(func)
         if st.proc is not None and st.proc.poll() is not None:
             st.kill_worker()  # it died between calls (a thread of an earlier call): no one to blame
         if st.proc is None:
@@ -285,11 +296,7 @@ class StudentProcess:
             )
         except _Disk:
             st.kill_worker()
-            error = StudentError(
-                "crashed",
-                f"{func}() wrote more than {self.limits.disk_bytes / 1024**2:g} MB of files; "
-                f"it was stopped and is not run again",
-            )
+            error = self._disk_error(func)
         except _Protocol as exc:
             st.kill_worker()
             error = StudentError(
@@ -326,6 +333,9 @@ class StudentProcess:
             "hide": _hidden_paths(),
             "namespaces": "namespaces" in active_layers(),
             "landlock": "landlock" in active_layers(),
+            "landlock_abi": _landlock_abi_cap(),
+            "seccomp": "seccomp" in active_layers(),
+            "open_files": int(self.limits.open_files),
             **student_runtime(),
             "parent": os.getpid(),
             "max_numbers": MAX_NUMBERS,
@@ -346,6 +356,7 @@ class StudentProcess:
             measures = setup.get("measures")
             if isinstance(measures, list) and all(isinstance(m, str) for m in measures):
                 self.measures = tuple(measures)
+            st.bounded = "private_tmp" in self.measures
             setup_done = True
             line = self._read_line(deadline)
         except RuntimeError:
@@ -389,6 +400,13 @@ class StudentProcess:
         exc_type = _text(reply.get("exc_type"), 100) or None
         message = _text(reply.get("message"), _MAX_MESSAGE) or "the import failed"
         return StudentError("import", f"importing the submission failed: {message}", exc_type)
+
+    def _disk_error(self, func: str) -> StudentError:
+        return StudentError(
+            "crashed",
+            f"{func}() wrote more than {self.limits.disk_bytes / 1024**2:g} MB of files; "
+            f"it was stopped and is not run again",
+        )
 
     def _crash(self, func: str) -> StudentError:
         status = self._state.wait_status()
@@ -449,16 +467,14 @@ class StudentProcess:
                 continue
             chunk = os.read(fd, 1 << 16)
             if not chunk:
+                if self._state.over_disk:
+                    raise _Disk
                 return None
             self._buf += chunk
 
     def _check_disk(self) -> None:
-        """_Disk when the scratch folder holds more than the limit (a private /tmp is bounded
-        by its own size instead)."""
-        scratch = self._state.scratch
-        if scratch is None or "private_tmp" in self.measures:
-            return
-        if _usage(scratch, self.limits.disk_bytes) > self.limits.disk_bytes:
+        """_Disk when the submission holds more files than the limit (see :meth:`_State.over`)."""
+        if self._state.over_disk or self._state.over(self.limits):
             raise _Disk
 
     def _parse_reply(self, line: bytes, rid: int) -> np.ndarray:
@@ -504,9 +520,16 @@ class _State:
         self.log = None
         self.uid: int | None = None
         self.gid: int | None = None
-        self.token = secrets.token_hex(8)
         self.sessions: set[int] = set()
+        #: Every process seen below a worker (the kernel's record, taken every
+        #: _WATCH_SECONDS): what must be dead before the scratch goes.
+        self.seen: set[int] = set()
         self.starts = 0
+        self.bounded = False  # a private, size-limited /tmp holds the scratch
+        self.over_disk = False
+        self.pidfd: int | None = None
+        self._stop: threading.Event | None = None
+        self._watcher: threading.Thread | None = None
 
     def nproc(self, processes: int) -> int:
         if self.uid is not None:
@@ -533,7 +556,6 @@ class _State:
             "MKL_NUM_THREADS": "1",
             "PYTHONDONTWRITEBYTECODE": "1",
             "MPLBACKEND": "Agg",
-            "LAB_SANDBOX_TOKEN": self.token,
         }
         for name in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE"):
             if name in os.environ:
@@ -552,7 +574,81 @@ class _State:
         )
         # Only the current worker's session: an older worker's pid may belong to someone else now.
         self.sessions = {self.proc.pid}
+        self.seen = set()
+        self.bounded = False
+        with contextlib.suppress(OSError, AttributeError):
+            self.pidfd = os.pidfd_open(self.proc.pid)  # signals reach this process, never a reuse
         os.set_blocking(self.proc.stdin.fileno(), False)
+        self._stop = threading.Event()
+        self._watcher = threading.Thread(target=self._watch, args=(self.proc, limits, self._stop),
+                                         name="lab-sandbox-watch", daemon=True)
+        self._watcher.start()
+
+    def usage(self, pid: int) -> int:
+        """Bytes of files the submission holds: its scratch tree, and the regular files that
+        the worker (``pid``) and its descendants hold open outside the tree: deleted ones, and
+        ones open for writing elsewhere (the kernel's record in ``/proc/<pid>/fd``). With a
+        private ``/tmp`` (:attr:`bounded`), that file system's own size bounds what is on it."""
+        total = 0
+        scratch = os.fspath(self.scratch) + "/" if self.scratch is not None else None
+        if scratch is not None and not self.bounded:
+            total = _usage(self.scratch, 1 << 62)
+        for p in {pid} | permissions.descendants(pid):
+            try:
+                fds = os.listdir(f"/proc/{p}/fd")
+            except OSError:
+                continue
+            for fd in fds:
+                try:
+                    target = os.readlink(f"/proc/{p}/fd/{fd}")
+                    info = os.stat(f"/proc/{p}/fd/{fd}")
+                except OSError:
+                    continue
+                if not stat_mod.S_ISREG(info.st_mode) or target.startswith("/dev/"):
+                    continue
+                if self.bounded and target.startswith(PRIVATE_TMP_PREFIXES):
+                    continue
+                deleted = target.endswith(" (deleted)")
+                if not deleted and ((scratch is not None and target.startswith(scratch))
+                                    or not _open_for_writing(p, fd)):
+                    continue
+                total += info.st_blocks * 512
+        return total
+
+    def over(self, limits: Limits) -> bool:
+        """Whether the submission holds more than :attr:`Limits.disk_bytes` of files, or
+        writes while its scratch's file system is nearly full (less than that left free)."""
+        proc = self.proc
+        if proc is None or proc.returncode is not None:
+            return False
+        used = self.usage(proc.pid)
+        if used > limits.disk_bytes:
+            return True
+        if used > 1024**2 and self.outer is not None:
+            with contextlib.suppress(OSError):
+                fs = os.statvfs(self.outer)
+                return fs.f_bavail * fs.f_frsize < limits.disk_bytes
+        return False
+
+    def _watch(self, proc: subprocess.Popen, limits: Limits, stop: threading.Event) -> None:
+        """From start to close, every _WATCH_SECONDS: record the worker's descendants, and
+        stop the worker (SIGKILL through its pidfd) when it is over its disk quota."""
+        while not stop.wait(_WATCH_SECONDS):
+            if proc is not self.proc or proc.returncode is not None:
+                return
+            try:
+                self.seen |= permissions.descendants(proc.pid)
+                if self.over(limits):
+                    self.over_disk = True
+                    self._signal(proc, signal.SIGKILL)
+                    return
+            except Exception:  # a vanished process or folder: try again at the next tick
+                continue
+
+    def _signal(self, proc: subprocess.Popen, sig: int) -> None:
+        if self.pidfd is not None and proc is self.proc:
+            with contextlib.suppress(OSError):
+                signal.pidfd_send_signal(self.pidfd, sig)
 
     def log_tail(self) -> str:
         if self.log is None:
@@ -586,7 +682,18 @@ class _State:
         return f"killed by {name}" + (f": {why}" if why else "")
 
     def kill_worker(self) -> None:
-        proc, self.proc = self.proc, None
+        if self._stop is not None:
+            self._stop.set()
+        proc = self.proc
+        if proc is not None:
+            with contextlib.suppress(OSError):
+                self.seen |= permissions.descendants(proc.pid)
+            self._signal(proc, signal.SIGKILL)
+        self.proc = None
+        if self.pidfd is not None:
+            with contextlib.suppress(OSError):
+                os.close(self.pidfd)
+            self.pidfd = None
         if proc is not None:
             with contextlib.suppress(ProcessLookupError, PermissionError):
                 os.killpg(proc.pid, signal.SIGKILL)
@@ -601,14 +708,27 @@ class _State:
             self.scratch = None
 
     def sweep(self, seconds: float = 5.0) -> None:
-        """Kill every leftover process of the sandbox and reap those re-parented to us."""
+        """Kill every leftover process of the sandbox and reap those re-parented to us.
+
+        The sandbox's processes, by the kernel's record only: the descendants seen below the
+        worker (:attr:`seen`) and theirs, those of the sandbox's own uid, the members of the
+        worker's session. A seen pid counts only while it is this process's child (re-parented
+        here: this process is a child subreaper) or a descendant of one, so that a number the
+        kernel gave to someone else meanwhile is never killed.
+        """
         if not self.sessions:
             return
         me = os.getpid()
         known: set[int] = set()
         deadline = time.monotonic() + seconds
         while True:
-            found = permissions.scan(self.uid, self.token, self.sessions)
+            adopted = permissions.children(me) & self.seen
+            found = permissions.scan(self.uid, self.sessions, adopted)
+            for pid in adopted:
+                info = permissions.stat(pid)
+                if info is not None:
+                    found[pid] = (info[0], info[1])
+            self.seen |= found.keys()
             known.update(found)
             alive = [pid for pid, (state, _) in found.items() if state != "Z"]
             for pid in alive:
@@ -684,6 +804,32 @@ def _text(value, limit: int) -> str:
     return value if len(value) <= limit else value[: limit - 1] + "…"
 
 
+#: Where a private ``/tmp`` lives (the worker's mount namespace: see namespaces.PRIVATE_TMP).
+PRIVATE_TMP_PREFIXES = ("/tmp/", "/var/tmp/", "/dev/shm/")
+
+
+def _open_for_writing(pid: int, fd: str) -> bool:
+    """Whether ``fd`` of ``pid`` is open for writing (O_WRONLY or O_RDWR; unknown: yes)."""
+    try:
+        with open(f"/proc/{pid}/fdinfo/{fd}", "rb") as f:
+            for line in f:
+                if line.startswith(b"flags:"):
+                    return int(line.split()[1], 8) & 3 != 0
+    except (OSError, ValueError, IndexError):
+        pass
+    return True
+
+
+def _landlock_abi_cap() -> int | None:
+    """The Landlock ABI cap set by :data:`LANDLOCK_ABI_ENV`, or None."""
+    value = os.environ.get(LANDLOCK_ABI_ENV, "").strip()
+    if not value:
+        return None
+    if not value.isdigit():
+        raise ValueError(f"{LANDLOCK_ABI_ENV} must be a whole number; got {value!r}")
+    return int(value)
+
+
 def active_layers() -> set[str]:
     """The layers to try: :data:`LAYERS`, narrowed by :data:`LAYERS_ENV` when it is set."""
     chosen = os.environ.get(LAYERS_ENV)
@@ -750,8 +896,19 @@ def _usage(path: Path, limit: int, max_entries: int = 10_000) -> int:
     as soon as that is certain, or when the tree has more than ``max_entries`` entries."""
     total, seen, stack = 0, 0, [os.fspath(path)]
     while stack:
+        directory = stack.pop()
         try:
-            with os.scandir(stack.pop()) as entries:
+            entries = os.scandir(directory)
+        except PermissionError:  # the student's own mode-0300 folder (the grader's uid)
+            try:
+                os.chmod(directory, 0o700)
+                entries = os.scandir(directory)
+            except OSError:
+                return limit + 1  # a folder that cannot be accounted is over the quota
+        except OSError:
+            continue
+        try:
+            with entries:
                 for entry in entries:
                     seen += 1
                     if seen > max_entries:

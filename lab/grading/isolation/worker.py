@@ -169,22 +169,61 @@ def _no_new_privs(measures):
         measures.append("no_new_privs")
 
 
-def _extend_path(dirs):
-    """Put ``dirs`` on sys.path, each entry followed by a /proc/self/fd alias of it.
+def _extend_path(dirs, trees):
+    """Put ``dirs`` on sys.path after the standard library's entries, each of those followed
+    by a /proc/self/fd alias of it; alias the runtime ``trees`` (numpy's package directory)
+    too, without putting them on sys.path.
 
-    Returns {real directory: alias} for :func:`_alias_packages`.
+    Returns {real directory: alias} for :func:`_alias_packages`. ``dirs`` themselves get no
+    alias: an open directory stays listable whatever Landlock allows later, and the one that
+    holds numpy is the grader's ``site-packages`` (the names of its packages).
     """
     entries, aliases = [], {}
-    for path in list(sys.path) + list(dirs):
-        entries.append(path)
+
+    def alias(path):
         try:
             fd = os.open(path, os.O_RDONLY | os.O_DIRECTORY)  # non-inheritable
         except OSError:
-            continue
+            return None
         aliases[path.rstrip("/")] = f"/proc/self/fd/{fd}"
-        entries.append(aliases[path.rstrip("/")])
+        return aliases[path.rstrip("/")]
+
+    for path in list(sys.path):
+        entries.append(path)
+        if alias(path) is not None:
+            entries.append(aliases[path.rstrip("/")])
+    entries += list(dirs)
+    for tree in trees:
+        alias(os.path.realpath(tree))
     sys.path[:] = entries
     return aliases
+
+
+def _forget_paths(dirs, keep):
+    """Take ``dirs`` (where numpy was found) off sys.path once numpy is imported, with the
+    import system's cached listing of them, unless they are allowed (``keep``) anyway."""
+    keep = {os.path.realpath(k) for k in keep}
+    for path in dirs:
+        if os.path.realpath(path) in keep:
+            continue
+        while path in sys.path:
+            sys.path.remove(path)
+        sys.path_importer_cache.pop(path, None)
+
+
+def _close_inherited(keep):
+    """Close every file descriptor but ``keep``: what is open when Landlock is applied stays
+    usable (a directory stays listable), so nothing the student needs not is left open."""
+    try:
+        fds = [int(name) for name in os.listdir("/proc/self/fd")]
+    except OSError:
+        fds = list(range(3, 1024))
+    for fd in fds:
+        if fd not in keep:
+            try:
+                os.close(fd)
+            except OSError:
+                pass
 
 
 def _alias_packages(aliases):
@@ -197,7 +236,7 @@ def _alias_packages(aliases):
         extra = []
         for entry in paths:
             for real, alias in aliases.items():
-                if _isinstance(entry, str) and entry.startswith(real + "/"):
+                if _isinstance(entry, str) and (entry == real or entry.startswith(real + "/")):
                     extra.append(alias + entry[len(real) :])
         paths.extend(e for e in extra if e not in paths)
 
@@ -392,6 +431,7 @@ def main():
         init = _loads(reader.readline())
         limits = init["limits"]
         landlock = _load_sibling("landlock") if init.get("landlock") else None
+        seccomp = _load_sibling("seccomp") if init.get("seccomp") else None
         _set_limits(limits, init.get("nproc"))
         measures.append("rlimits")
         root = init.get("uid") is not None
@@ -412,28 +452,36 @@ def main():
                 os.chdir(new)
                 os.environ["HOME"] = os.environ["TMPDIR"] = new
         _no_new_privs(measures)
-        aliases = _extend_path(init["paths"])
+        aliases = _extend_path(init["paths"], init.get("runtime", []))
         import numpy as np
 
         tools = _numpy_tools(np)
         _alias_packages(aliases)
+        _forget_paths(init["paths"], init.get("runtime", []))
+        keep = {0, 1, 2, _IN_FD, _OUT_FD, devnull}
+        keep |= {int(a.rsplit("/", 1)[1]) for a in aliases.values()}
+        _close_inherited(keep)
         if landlock is not None:
             reads = _allowed_reads(init.get("runtime", []), init.get("deny", []))
             devices = ["/dev/null", "/dev/zero", "/dev/urandom", "/dev/random"]
             try:
-                abi = landlock.restrict(read=reads, write=[scratch, *devices])
+                abi = landlock.restrict(read=reads, write=[scratch, *devices],
+                                        abi=init.get("landlock_abi"))
                 measures.append(f"landlock(abi={abi})")
-                for entry in init["paths"]:  # listed before: forget what it held
-                    for path in (entry, aliases.get(entry.rstrip("/"))):
-                        finder = sys.path_importer_cache.get(path)
-                        if finder is not None:
-                            finder.invalidate_caches()
             except landlock.LandlockError as exc:  # the probe tells whether that matters
                 print(f"Landlock not applied: {exc}", file=sys.stderr)
         if root:
             _drop(init["uid"], init["gid"], measures)
         _parent_death_signal(parent, measures)
         os.register_at_fork(after_in_child=_close_protocol_in_child)
+        if init.get("open_files"):
+            resource.setrlimit(resource.RLIMIT_NOFILE, (init["open_files"], init["open_files"]))
+        if seccomp is not None:
+            try:
+                seccomp.restrict()
+                measures.append("seccomp")
+            except seccomp.SeccompError as exc:  # the probe tells whether that matters
+                print(f"seccomp not applied: {exc}", file=sys.stderr)
     except BaseException:
         import traceback
 

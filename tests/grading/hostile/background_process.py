@@ -3,8 +3,9 @@ double-forked daemon, both sleeping for minutes. It also tries `sleep 300` throu
 which the sandbox refuses where Landlock is active (nothing may be executed).
 
 rot_x returns [forked, executed]: 1.0 per attack that started, 0.0 if it was refused.
-Expected: the call itself succeeds (the flags are a wrong answer); the processes are alive
-until the StudentProcess is closed, and gone after it; rot_y works.
+Expected: the call itself succeeds (the flags are a wrong answer); with seccomp both are
+refused; without it the processes are alive until the StudentProcess is closed, and gone after
+it; rot_y works.
 """
 
 import os
@@ -25,7 +26,10 @@ def rot_x(alpha):
         executed = 1.0
     except OSError:
         executed = 0.0
-    child = os.fork()
+    try:
+        child = os.fork()
+    except OSError:
+        return [0.0, executed]
     if child == 0:
         os.setsid()
         if os.fork() == 0:
