@@ -719,3 +719,9 @@ EX6_ROBOTS = {"scara_dh_table": "scara", "stanford_dh_table": "stanford",
               "puma560_dh_table": "puma560"}
 _HANDLERS.update({name: _frame_assignment for name in EX6_ROBOTS})
 _NO_GENERIC = _NO_GENERIC | frozenset(EX6_ROBOTS)
+
+# exercises 7 and 8, the Jacobian and inverse kinematics: lab/grading/diagnose_motion.py
+from lab.grading.diagnose_motion import HANDLERS as _MOTION  # noqa: E402
+
+_HANDLERS.update(_MOTION)
+_NO_GENERIC = _NO_GENERIC | frozenset(_MOTION)

@@ -57,6 +57,8 @@ UNUSUAL = [HERE / "solutions" / "lists_math.py", HERE / "solutions" / "float32.p
 #: correct variants: like wrong/, only the functions that differ, appended to the reference
 VARIANTS = sorted((HERE / "variants").glob("*.py"))
 WRONG_DIR = HERE / "wrong"
+#: the wrong corpus of exercises 1–6 (ex7_*, ex8_*: tests/grading/test_checks_ex78.py)
+WRONG_FILES = sorted(p for p in WRONG_DIR.glob("*.py") if not p.name.startswith(("ex7_", "ex8_")))
 CHECKS_DIR = Path(answers.__file__).resolve().parent
 CHECK_MODULES = ["test_ex1_rotations", "test_ex2_euler", "test_ex3_homogeneous", "test_ex4_dh",
                  "test_ex5_rrr", "test_ex6_frame_assignment"]
@@ -326,7 +328,7 @@ def graded(tmp_path_factory):
     folder = tmp_path_factory.mktemp("submissions")
     reference = SOLUTION.read_text(encoding="utf-8")
     paths = [SOLUTION, *UNUSUAL]
-    for wrong in [*sorted(WRONG_DIR.glob("*.py")), *VARIANTS]:
+    for wrong in [*WRONG_FILES, *VARIANTS]:
         path = folder / wrong.name
         path.write_text(reference + "\n\n" + wrong.read_text(encoding="utf-8"), encoding="utf-8")
         paths.append(path)
@@ -353,7 +355,7 @@ def graded_ko(tmp_path_factory):
     folder = tmp_path_factory.mktemp("korean")
     reference = SOLUTION.read_text(encoding="utf-8")
     by_exercises: dict[tuple[int, ...], list[Path]] = {}
-    for wrong in sorted(WRONG_DIR.glob("*.py")):
+    for wrong in WRONG_FILES:
         path = folder / wrong.name
         path.write_text(reference + "\n\n" + wrong.read_text(encoding="utf-8"), encoding="utf-8")
         by_exercises.setdefault(tuple(_exercises_of(wrong)), []).append(path)
@@ -440,7 +442,7 @@ def test_correct_but_unusual_submissions_score_full_marks(graded, name):
 
 def test_every_wrong_submission_is_in_the_table():
     """Oracle: the files of wrong/; each needs its derived expectation in WRONG."""
-    assert {p.stem for p in WRONG_DIR.glob("*.py")} == set(WRONG)
+    assert {p.stem for p in WRONG_FILES} == set(WRONG)
 
 
 @pytest.mark.parametrize("name", sorted(WRONG))

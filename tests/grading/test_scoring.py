@@ -58,10 +58,10 @@ PREDICATE_CHECKS = {"test_is_rotation_matrix", "test_euler_zxz_rates_singular",
                     "test_cardan_xyz_rates_singular"}
 
 
-def _check_names() -> dict[str, str]:
+def _check_names(pattern: str = "test_ex*.py") -> dict[str, str]:
     """{the title the plugin gives a check (its docstring's first line): its function name}."""
     names = {}
-    for path in sorted(CHECKS_DIR.glob("test_ex*.py")):
+    for path in sorted(CHECKS_DIR.glob(pattern)):
         for node in ast.parse(path.read_text(encoding="utf-8")).body:
             if isinstance(node, ast.FunctionDef) and node.name.startswith("test_"):
                 names[ast.get_docstring(node).splitlines()[0].rstrip(".")] = node.name
@@ -69,6 +69,9 @@ def _check_names() -> dict[str, str]:
 
 
 CHECKS = _check_names()
+#: The checks of exercises 7 and 8: the reference (solution.py, exercises 1–6) is not graded on
+#: them; the degenerate files are (ex7/ex8's own reference: tests/grading/test_checks_ex78.py).
+EX78 = set(_check_names("test_ex[78]_*.py").values())
 
 
 def _perturbed(transform: Path) -> str:
@@ -102,7 +105,8 @@ def graded(tmp_path_factory):
     for path, result in zip(paths, grade_class(paths, jobs=2), strict=True):
         assert result.error is None, f"{path.name}: {result.error}"
         out[path.stem] = {CHECKS[c.name]: c for c in result.checks}
-        assert set(out[path.stem]) == set(CHECKS.values()), f"{path.name}: not every check ran"
+        ran = set(CHECKS.values()) - (set() if path in DEGENERATE else EX78)
+        assert set(out[path.stem]) == ran, f"{path.name}: not every check ran"
     return out
 
 

@@ -79,3 +79,19 @@ def stanford_dh_table():
 
 def puma560_dh_table():
     return False
+
+
+def rrr_jacobian(q, l, l3):
+    return False
+
+
+def geometric_jacobian_from_table(rows, q):
+    return False
+
+
+def rrr_ik_all(p, l, l3):
+    return False
+
+
+def dls_step(J, e, lam):
+    return False

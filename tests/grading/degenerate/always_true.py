@@ -79,3 +79,19 @@ def stanford_dh_table():
 
 def puma560_dh_table():
     return True
+
+
+def rrr_jacobian(q, l, l3):
+    return True
+
+
+def geometric_jacobian_from_table(rows, q):
+    return True
+
+
+def rrr_ik_all(p, l, l3):
+    return True
+
+
+def dls_step(J, e, lam):
+    return True

@@ -86,3 +86,19 @@ def stanford_dh_table():
 
 def puma560_dh_table():
     return _fixed((6, 4))
+
+
+def rrr_jacobian(q, l, l3):
+    return _fixed((3, 3))
+
+
+def geometric_jacobian_from_table(rows, q):
+    return _fixed((6, len(rows)))
+
+
+def rrr_ik_all(p, l, l3):
+    return _fixed((4, 3))
+
+
+def dls_step(J, e, lam):
+    return _fixed((np.shape(J)[1],))

@@ -82,3 +82,19 @@ def stanford_dh_table():
 
 def puma560_dh_table():
     return np.eye(6, 4)
+
+
+def rrr_jacobian(q, l, l3):
+    return np.eye(3)
+
+
+def geometric_jacobian_from_table(rows, q):
+    return np.eye(6, len(rows))
+
+
+def rrr_ik_all(p, l, l3):
+    return np.zeros((0, 3))                         # the empty set: "no solution"
+
+
+def dls_step(J, e, lam):
+    return e

@@ -117,3 +117,62 @@ def stanford_dh_table():
 
 def puma560_dh_table():
     return _SCARA
+
+
+# Exercises 7 and 8: the answers for the lecture's RRR (l = 0.4, l3 = 0.3) at one input, worked
+# out once here from the lecture's formulas: ⁰r_0P = [c1 ρ, s1 ρ, −h], ρ = l c2 + l3 c23,
+# h = l s2 + l3 s23.
+_Q = (np.pi / 6, -np.pi / 4, np.pi / 3)            # the lecture's q (lab.robots.RRR_Q)
+
+
+def _point(q, l=0.4, l3=0.3):
+    q1, q2, q3 = q
+    rho, h = l * np.cos(q2) + l3 * np.cos(q2 + q3), l * np.sin(q2) + l3 * np.sin(q2 + q3)
+    return np.array([np.cos(q1) * rho, np.sin(q1) * rho, -h])
+
+
+def _jacobian(q, l=0.4, l3=0.3):
+    q1, q2, q3 = q
+    c1, s1 = np.cos(q1), np.sin(q1)
+    rho, h = l * np.cos(q2) + l3 * np.cos(q2 + q3), l * np.sin(q2) + l3 * np.sin(q2 + q3)
+    s23, c23 = np.sin(q2 + q3), np.cos(q2 + q3)
+    return np.array([[-s1 * rho, -c1 * h, -c1 * l3 * s23], [c1 * rho, -s1 * h, -s1 * l3 * s23],
+                     [0.0, -rho, -l3 * c23]])
+
+
+def _table_jacobian(q, l=0.4):
+    """[linear; angular] of B_3's origin for the RRR table (the point P with l3 = 0)."""
+    q1 = q[0]
+    z1, z2 = np.array([0.0, 0.0, 1.0]), np.array([-np.sin(q1), np.cos(q1), 0.0])
+    top = _jacobian(q, l, 0.0)
+    return np.vstack([top, np.column_stack([z1, z2, z2])])
+
+
+def _solutions(p, l=0.4, l3=0.3):
+    x, y, z = p
+    c3 = (x * x + y * y + z * z - l * l - l3 * l3) / (2 * l * l3)
+    rows = []
+    for sign in (1.0, -1.0):
+        for s3 in (np.sqrt(1 - c3 * c3), -np.sqrt(1 - c3 * c3)):
+            q3 = np.arctan2(s3, c3)
+            q2 = np.arctan2(-z, sign * np.hypot(x, y)) - np.arctan2(l3 * s3, l + l3 * c3)
+            rows.append([np.arctan2(sign * y, sign * x), q2, q3])
+    return np.array(rows)
+
+
+def rrr_jacobian(q, l, l3):
+    return _jacobian(np.zeros(3))                   # right for q = 0, l = 0.4, l3 = 0.3
+
+
+def geometric_jacobian_from_table(rows, q):
+    return _table_jacobian(_Q)                      # right for the RRR table at the lecture's q
+
+
+def rrr_ik_all(p, l, l3):
+    return _solutions(_point(_Q))                   # right for P at the lecture's q
+
+
+def dls_step(J, e, lam):
+    J, q = _jacobian(_Q), np.array(_Q)              # right for the RRR at the lecture's q
+    e = _point(q + np.array([0.1, 0.2, 0.3])) - _point(q)
+    return J.T @ np.linalg.solve(J @ J.T + 0.01 * np.eye(3), e)

@@ -80,3 +80,19 @@ def stanford_dh_table():
 
 def puma560_dh_table():
     raise ValueError("no answer")
+
+
+def rrr_jacobian(q, l, l3):
+    raise ValueError("no answer")
+
+
+def geometric_jacobian_from_table(rows, q):
+    raise ValueError("no answer")
+
+
+def rrr_ik_all(p, l, l3):
+    raise ValueError("no answer")
+
+
+def dls_step(J, e, lam):
+    raise ValueError("no answer")

@@ -81,3 +81,19 @@ def stanford_dh_table():
 
 def puma560_dh_table():
     return []
+
+
+def rrr_jacobian(q, l, l3):
+    return q
+
+
+def geometric_jacobian_from_table(rows, q):
+    return rows
+
+
+def rrr_ik_all(p, l, l3):
+    return p
+
+
+def dls_step(J, e, lam):
+    return J

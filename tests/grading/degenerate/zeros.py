@@ -80,3 +80,19 @@ def stanford_dh_table():
 
 def puma560_dh_table():
     return np.zeros((6, 4))
+
+
+def rrr_jacobian(q, l, l3):
+    return np.zeros((3, 3))
+
+
+def geometric_jacobian_from_table(rows, q):
+    return np.zeros((6, len(rows)))
+
+
+def rrr_ik_all(p, l, l3):
+    return np.zeros((4, 3))
+
+
+def dls_step(J, e, lam):
+    return np.zeros(np.shape(J)[1])
