@@ -39,6 +39,7 @@ test: $(STAMP) lint
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_fk.py
 	$(BIN)/python benchmarks/bench_grade.py
+	$(BIN)/python benchmarks/bench_jacobian.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache

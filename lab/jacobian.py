@@ -32,6 +32,7 @@ numpy only (floor 1). Angles in radians, lengths in metres, velocities per unit 
 
 from __future__ import annotations
 
+import math
 import numbers
 
 import numpy as np
@@ -100,30 +101,185 @@ def geometric_jacobian(chain: Chain, q, point="end") -> np.ndarray:
     chain = _check_chain(chain)
     k, offset = _point_spec(chain, point)
     q = chain.check_q(q)
-    F = chain.frames(q)                                   # (..., n+1, 4, 4)
+    if q.ndim == 1:
+        return _jacobian_one(chain, q, k, offset)
+    flat = q.reshape(-1, chain.n)
+    J = np.empty((6, chain.n, flat.shape[0]))
+    _Batch(chain, k, offset).fill(flat, J)
+    # the batch axis last, as it was computed: a view of shape (..., 6, n), no transposing copy
+    return np.moveaxis(J.reshape(6, chain.n, *q.shape[:-1]), (0, 1), (-2, -1))
+
+
+def _jacobian_one(chain: Chain, q: np.ndarray, k: int, offset) -> np.ndarray:
+    """One configuration, straight from the frames ⁰D_0 … ⁰D_n of :meth:`Chain.frames`."""
+    F = chain.frames(q)                                   # (n+1, 4, 4)
     n = chain.n
-    if chain.convention == "modified":
-        axes = F[..., 1:, :3, :]                          # joint i on B_i
-    else:
-        axes = F[..., :-1, :3, :]                         # joint i on B_{i-1}
-    z, o = axes[..., 2], axes[..., 3]                     # (..., n, 3)
-    p = F[..., k, :3, 3]
-    if offset is not None:
-        p = p + F[..., k, :3, :3] @ offset
-    r = p[..., None, :] - o                               # (..., n, 3)
-    J = np.zeros((*q.shape[:-1], 6, n))
+    axes = F[1:, :3] if chain.convention == "modified" else F[:-1, :3]  # joint i: B_i / B_{i-1}
+    z, o = axes[..., 2], axes[..., 3]                     # (n, 3)
+    p = F[k, :3, 3] if offset is None else F[k, :3, 3] + F[k, :3, :3] @ offset
     revolute = np.array([row.revolute for row in chain.rows])
-    # z × r, written out (np.cross is several times slower on small last axes)
-    lin = np.empty_like(r)
-    lin[..., 0] = z[..., 1] * r[..., 2] - z[..., 2] * r[..., 1]
-    lin[..., 1] = z[..., 2] * r[..., 0] - z[..., 0] * r[..., 2]
-    lin[..., 2] = z[..., 0] * r[..., 1] - z[..., 1] * r[..., 0]
-    lin[..., ~revolute, :] = z[..., ~revolute, :]
-    J[..., :3, :] = np.swapaxes(lin, -1, -2)
-    J[..., 3:, :] = np.swapaxes(np.where(revolute[:, None], z, 0.0), -1, -2)
-    if k < n:  # a frame B_k before the end: joints k+1 … n do not move it
-        J[..., k:] = 0.0
+    J = np.zeros((6, n))
+    J[:3] = np.where(revolute[:, None], np.cross(z, p - o), z).T
+    J[3:] = np.where(revolute[:, None], z, 0.0).T
+    J[:, k:] = 0.0                                        # joints after B_k do not move it
     return J
+
+
+# Batches are computed in blocks of this many configurations, so that the scratch columns stay
+# in cache (as in lab.dh).
+_BLOCK = 2048
+# cos α or sin α below this is taken as 0 (cos(π/2) is 6e-17 in floating point): a change of
+# at most 1e-16 m per metre, far below MuJoCo's agreement with the DH frames (~1e-15).
+_EXACT = 1e-15
+
+
+class _Batch:
+    """The Jacobians of a batch, column by column in structure-of-arrays form.
+
+    Every frame is kept as its four columns x, y, z (the rotation's) and p (the origin), each of
+    shape (3, N), and updated link by link with the formulas of :meth:`lab.dh.Chain._frames_batch`:
+
+    - modified: with v = cα y + sα z and z' = cα z − sα y: x' = cθ x + sθ v,
+      y' = cθ v − sθ x, p' = p + a x + d z' (joint i on the new frame B_i);
+    - standard: with x' = cθ x + sθ y and v = cθ y − sθ x: y' = cα v + sα z,
+      z' = cα z − sα v, p' = p + d z + a x' (joint i on the old frame B_{i-1}).
+
+    cθ and sθ come from one tangent of the half angle, t = tan(θ/2): cθ = (1 − t²)/(1 + t²),
+    sθ = 2t/(1 + t²) (numpy's float64 tangent is vectorized, its sine and cosine are not).
+    """
+
+    def __init__(self, chain: Chain, k: int, offset):
+        rows = chain.rows
+        self.n, self.k, self.offset = chain.n, k, offset
+        self.modified = chain.convention == "modified"
+        self.revolute = np.array([r.revolute for r in rows])
+        self.theta0 = np.array([r.theta for r in rows])
+        self.d0 = np.array([r.d for r in rows])
+        self.links = [(r.a, math.cos(r.alpha), math.sin(r.alpha)) for r in rows]
+        self.base = np.eye(4) if chain.base is None else chain.base
+
+    def fill(self, q: np.ndarray, J: np.ndarray) -> None:
+        """J[:, :, m] = the Jacobian at q[m], for q (N, n) and J (6, n, N)."""
+        n, B = self.n, min(_BLOCK, q.shape[0])
+        self.scratch = {name: np.empty((*shape, B)) for name, shape in (
+            ("angle", (n,)), ("c", (n,)), ("s", (n,)), ("d", (n,)), ("Z", (3, n)), ("O", (3, n)),
+            ("R", (3, n)), ("frames", (2, 4, 3)), ("end", (4, 3)), ("v", (3,)), ("tmp", (3,)),
+            ("row", (n,)))}
+        for start in range(0, q.shape[0], B):
+            block = q[start:start + B]
+            self._block(block, J[:, :, start:start + block.shape[0]])
+
+    def _buf(self, name: str, N: int) -> np.ndarray:
+        return self.scratch[name][..., :N]
+
+    def _cos_sin(self, q: np.ndarray):
+        N = q.shape[0]
+        angle, c, s = self._buf("angle", N), self._buf("c", N), self._buf("s", N)
+        np.add(q.T, self.theta0[:, None], out=angle)
+        angle[~self.revolute] = self.theta0[~self.revolute, None]
+        np.multiply(angle, 0.5, out=angle)
+        np.tan(angle, out=angle)                          # t = tan(θ/2)
+        np.multiply(angle, angle, out=c)
+        np.add(c, 1.0, out=c)
+        np.divide(2.0, c, out=c)                          # 2 / (1 + t²)
+        np.multiply(angle, c, out=s)                      # sθ = 2t / (1 + t²)
+        np.subtract(c, 1.0, out=c)                        # cθ = (1 − t²) / (1 + t²)
+        d = None
+        if not self.revolute.all():
+            d = self._buf("d", N)
+            np.add(q.T, self.d0[:, None], out=d)
+            d[self.revolute] = self.d0[self.revolute, None]
+        return c, s, d
+
+    def _block(self, q: np.ndarray, out: np.ndarray) -> None:
+        N, k = q.shape[0], self.k
+        c, s, offsets = self._cos_sin(q)
+        Z, O, tmp, v = self._buf("Z", N), self._buf("O", N), self._buf("tmp", N), self._buf("v", N)
+        frames, end = self._buf("frames", N), self._buf("end", N)
+        frames[0] = self.base[:3, :, None].transpose(1, 0, 2)   # columns x, y, z, p of ᵂD_0
+        if k == 0:
+            end[...] = frames[0]
+        for i, (a, ca, sa) in enumerate(self.links):
+            (x, y, z, p), (x1, y1, z1, p1) = frames[i % 2], frames[(i + 1) % 2]
+            d = self.d0[i] if offsets is None else offsets[i]
+            if self.modified:
+                _turn_x(y, z, ca, sa, v, z1, tmp)          # v = cα y + sα z, z' = cα z − sα y
+                _axpy(p, a, x, p1, tmp)                    # p' = p + a x + d z'
+                _axpy(p1, d, z1, p1, tmp)
+                _rotate(x, v, c[i], s[i], x1, y1, tmp)     # x' = cθ x + sθ v, y' = cθ v − sθ x
+                Z[:, i], O[:, i] = z1, p1
+            else:
+                Z[:, i], O[:, i] = z, p
+                _rotate(x, y, c[i], s[i], x1, v, tmp)      # x' = cθ x + sθ y, v = cθ y − sθ x
+                _turn_x(v, z, ca, sa, y1, z1, tmp)         # y' = cα v + sα z, z' = cα z − sα v
+                _axpy(p, d, z, p1, tmp)                    # p' = p + d z + a x'
+                _axpy(p1, a, x1, p1, tmp)
+            if i + 1 == k:
+                end[...] = frames[(i + 1) % 2]
+        point = end[3]
+        if self.offset is not None:                       # p + A_0k ᵏr_kP
+            for j in range(3):
+                _axpy(point, self.offset[j], end[j], point, tmp)
+        R = self._buf("R", N)
+        np.subtract(point[:, None, :], O, out=R)          # p − o_i, (3, n, N)
+        row = self._buf("row", N)
+        for j, (a, b) in enumerate(((1, 2), (2, 0), (0, 1))):   # (z × r)_j = z_a r_b − z_b r_a
+            np.multiply(Z[a], R[b], out=out[j])
+            np.multiply(Z[b], R[a], out=row)
+            np.subtract(out[j], row, out=out[j])
+        out[3:] = Z
+        prismatic = ~self.revolute
+        if prismatic.any():
+            out[:3, prismatic] = Z[:, prismatic]
+            out[3:, prismatic] = 0.0
+        out[:, k:] = 0.0                                   # joints after B_k do not move it
+
+
+def _axpy(y, a, x, out, tmp) -> None:
+    """out = y + a x for (3, N) columns; a is a number (skipped when 0) or an (N,) row."""
+    if np.ndim(a) == 0 and a == 0.0:
+        if out is not y:
+            out[...] = y
+        return
+    np.multiply(x, a, out=tmp)
+    np.add(y, tmp, out=out)
+
+
+def _rotate(u, w, c, s, out_u, out_w, tmp) -> None:
+    """out_u = c u + s w, out_w = c w − s u, for (3, N) columns and (N,) rows c, s."""
+    np.multiply(u, c, out=out_u)
+    np.multiply(w, s, out=tmp)
+    np.add(out_u, tmp, out=out_u)
+    np.multiply(w, c, out=out_w)
+    np.multiply(u, s, out=tmp)
+    np.subtract(out_w, tmp, out=out_w)
+
+
+def _signed_copy(src, positive: bool, out) -> None:
+    """out = src or −src."""
+    if positive:
+        np.copyto(out, src)
+    else:
+        np.negative(src, out=out)
+
+
+def _turn_x(u, w, ca, sa, out_u, out_w, tmp) -> None:
+    """out_u = cα u + sα w, out_w = cα w − sα u for (3, N) columns and numbers cα, sα; the
+    quarter and half turns of most DH tables (α = 0, ±π/2, π) cost a copy, not a product."""
+    if abs(sa) < _EXACT:                                  # α = 0 or π: (±u, ±w)
+        _signed_copy(u, ca > 0, out_u)
+        _signed_copy(w, ca > 0, out_w)
+        return
+    if abs(ca) < _EXACT:                                  # α = ±π/2: (±w, ∓u)
+        _signed_copy(w, sa > 0, out_u)
+        _signed_copy(u, sa < 0, out_w)
+        return
+    np.multiply(u, ca, out=out_u)
+    np.multiply(w, sa, out=tmp)
+    np.add(out_u, tmp, out=out_u)
+    np.multiply(w, ca, out=out_w)
+    np.multiply(u, sa, out=tmp)
+    np.subtract(out_w, tmp, out=out_w)
 
 
 def _rrr_args(q, l, l3):

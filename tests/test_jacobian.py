@@ -77,19 +77,24 @@ def point_of(chain: Chain, site: str):
 def test_random_chains_match_mj_jacsite_column_by_column(seed):
     """Oracle: MuJoCo's mj_jacSite at every site (B0 … Bn and the tool) of the model that
     mjcf_from_chain compiles from a random chain, at 4 random configurations (one with
-    q = 0), column by column to 1e-12. Both conventions: the modified one takes joint i's axis
-    from B_i, the standard one from B_{i-1}."""
+    q = 0), column by column to 1e-12, one configuration at a time and as a batch. Both
+    conventions: the modified one takes joint i's axis from B_i, the standard one from
+    B_{i-1}."""
     chain, body_frames = random_chain(seed)
     sim = Sim(mjcf_from_chain(chain, name="random", body_frames=body_frames))
     rng = np.random.default_rng(1000 + seed)
     qs = robots.random_q(chain, 4, rng)
     qs[0] = 0.0
-    for q in qs:
-        for site in site_names(chain):
-            J = geometric_jacobian(chain, q, point_of(chain, site))
+    for site in site_names(chain):
+        batch = geometric_jacobian(chain, qs, point_of(chain, site))  # the vectorized path
+        assert batch.shape == (4, 6, chain.n)
+        for q, J_batch in zip(qs, batch, strict=True):
+            J = geometric_jacobian(chain, q, point_of(chain, site))   # one configuration
             assert J.shape == (6, chain.n)
-            assert_columns(J, mujoco_jacobian(sim, site, q),
-                           f"seed {seed} ({chain.convention}, {chain.joint_types}) site {site}")
+            J_mj = mujoco_jacobian(sim, site, q)
+            where = f"seed {seed} ({chain.convention}, {chain.joint_types}) site {site}"
+            assert_columns(J, J_mj, where)
+            assert_columns(J_batch, J_mj, where + " (batch)")
 
 
 def test_panda_matches_mj_jacsite_at_every_frame():
@@ -189,8 +194,8 @@ def test_batches_and_shapes():
     J = geometric_jacobian(chain, q)
     assert J.shape == (2, 5, 6, chain.n)
     for idx in np.ndindex(2, 5):
-        # one configuration takes Chain's scalar path, a batch the vectorized one: rounding only
-        np.testing.assert_allclose(J[idx], geometric_jacobian(chain, q[idx]), rtol=0, atol=1e-15)
+        # one configuration is computed from Chain.frames, a batch column by column: rounding
+        np.testing.assert_allclose(J[idx], geometric_jacobian(chain, q[idx]), rtol=0, atol=1e-14)
     J3 = geometric_jacobian(chain, q, "B3")
     assert np.all(J3[..., 3:] == 0.0) and np.any(J3[..., :3] != 0.0)
     assert np.all(geometric_jacobian(chain, q, "B0") == 0.0)
