@@ -193,3 +193,243 @@ def repeated_glosses(nb) -> dict[str, int]:
                 if term not in UNITS:
                     counts[term.lower()] = counts.get(term.lower(), 0) + 1
     return {t: n for t, n in counts.items() if n > 1}
+
+
+# ------------------------------------------------------------------ issue 18: measures that fail
+
+#: The prompt cell's metadata key holding its answer's giveaway strings: ``{"lab": {"answer":
+#: ["e_z", …]}}``; none may appear in the reveal's visible source.
+ANSWER_KEY = "answer"
+GLOSSARY = "용어.md"
+
+
+def visible_source(cell) -> str:
+    """What a reader sees of a cell's source: nothing when its input is hidden (Jupyter's
+    ``jupyter.source_hidden`` or Colab's ``cellView: form``, which Colab shows folded)."""
+    md = cell.get("metadata", {})
+    if md.get("jupyter", {}).get("source_hidden") or md.get("cellView") == "form":
+        return ""
+    return cell.source
+
+
+def answer_tokens(cell) -> list[str]:
+    return list(cell.get("metadata", {}).get("lab", {}).get(ANSWER_KEY, []))
+
+
+def predict_leaks(nb) -> list[str]:
+    """Each way a predict prompt fails to be a real prediction: no answer tokens marked in its
+    metadata; a token in the visible source of the reveal (the next cell); no markdown cell
+    (the explanation) right after the reveal."""
+    found = []
+    for k, _ in predict_prompts(nb):
+        tokens = answer_tokens(nb.cells[k])
+        reveal = visible_source(nb.cells[k + 1])
+        if not tokens:
+            found.append(f"cell {k}: no answer tokens in metadata lab.{ANSWER_KEY}")
+        found += [f"cell {k + 1} (reveal of {k}) shows {t!r}" for t in tokens if t in reveal]
+        after = nb.cells[k + 2] if k + 2 < len(nb.cells) else None
+        if after is None or after.cell_type != "markdown":
+            found.append(f"cell {k + 1} (reveal of {k}) is not followed by an explanation")
+    return found
+
+
+def _comment_text(source: str) -> str:
+    """The comments and docstrings of a code cell's source (magics and shell lines skipped)."""
+    source = "\n".join(ln for ln in source.splitlines() if not ln.lstrip().startswith(("%", "!")))
+    parts = []
+    try:
+        tokens = list(tokenize.generate_tokens(io.StringIO(source).readline))
+    except (tokenize.TokenError, IndentationError, SyntaxError):
+        return "\n".join(re.findall(r"#(.*)", source))
+    previous = tokenize.NEWLINE
+    for tok in tokens:
+        if tok.type == tokenize.COMMENT:
+            parts.append(tok.string[1:])
+        elif tok.type == tokenize.STRING and previous in (tokenize.NEWLINE, tokenize.INDENT,
+                                                            tokenize.DEDENT, tokenize.NL):
+            parts.append(tok.string)  # a string standing as a statement: a docstring
+        if tok.type not in (tokenize.COMMENT, tokenize.NL):
+            previous = tok.type
+    return "\n".join(parts)
+
+
+def comment_hangul_share(nb) -> tuple[float, list[str]]:
+    """Hangul letters / (Hangul + counted Latin letters) of the notebook's code comments and
+    docstrings (counted as :func:`letter_counts` does: code names, names, short words and
+    words with ``_`` or digits aside); 1.0 without comments. And the Latin words counted."""
+    text = "\n".join(_comment_text(c.source) for c in nb.cells if c.cell_type == "code")
+    hangul, latin, words = letter_counts(text, code_names(nb))
+    return (hangul / (hangul + latin) if hangul + latin else 1.0), words
+
+
+#: Korean particles (and the copula's forms) that attach to the word before them.
+PARTICLES = ("은 는 이 가 을 를 의 에 에서 에는 에서는 에도 와 과 와의 과의 와는 과는 "
+             "로 으로 로는 으로는 로의 으로의 로도 으로도 도 만 까지 부터 처럼 보다 만큼 "
+             "이고 이며 이다 입니다 이면 이라 이라고 이라서 이라는 라는 라고 이므로 "
+             "이나 나 인 일 이지만 에게 에서의").split()
+_PARTICLE = "|".join(sorted(PARTICLES, key=len, reverse=True))
+#: a particle after a space that follows a Latin or Greek word or a number, a code span, math, a
+#: bracket, a format field or a quotation: "MuJoCo 는", "`lab` 은", "$B_0$ 의", "q = 0 에서",
+#: "ω 는", "(frame) 을", "{x} 의", "\"평행\" 은"
+_BEFORE = "[A-Za-z0-9_\u0370-\u03ff\u0300-\u036f`$)\\]}\"”」]"  # Latin, Greek, code, math, …
+_DETACHED = re.compile(_BEFORE + r"[ \t]+(" + _PARTICLE + r")(?=[\s.,;:!?)\]\"']|$)", re.M)
+# quotations keep the quoted words: "…", *"…"*, “…”
+_QUOTED = re.compile(r"\"[^\"]*\"|“[^”]*”|「[^」]*」")
+
+
+def detached_particles(text: str) -> list[str]:
+    """Each particle written apart from the Latin word, number, code or math before it, with
+    its context ("MuJoCo 는" → "MuJoCo는")."""
+    return [text[max(0, m.start() - 12):m.end()].replace("\n", " ")
+            for m in _DETACHED.finditer(text)]
+
+
+def _strings_and_comments(source: str) -> str:
+    """The string literals (f-strings whole, fields included) and comments of a code cell,
+    where Korean words live."""
+    lines = source.splitlines(keepends=True)
+    starts = [0]
+    for line in lines:
+        starts.append(starts[-1] + len(line))
+
+    def offset(pos):
+        return starts[pos[0] - 1] + pos[1]
+
+    fstring_start = getattr(tokenize, "FSTRING_START", -1)
+    fstring_end = getattr(tokenize, "FSTRING_END", -1)
+    parts, opened = [], []
+    try:
+        for tok in tokenize.generate_tokens(io.StringIO(source).readline):
+            if tok.type in (tokenize.STRING, tokenize.COMMENT) and not opened:
+                parts.append(tok.string)
+            elif tok.type == fstring_start:
+                opened.append(offset(tok.start))
+            elif tok.type == fstring_end and opened:
+                begin = opened.pop()
+                if not opened:
+                    parts.append(source[begin:offset(tok.end)])
+    except (tokenize.TokenError, IndentationError, SyntaxError):
+        return source
+    return "\n".join(parts)
+
+
+def korean_texts(nb):
+    """(label, text, is markdown) of what a notebook writes in Korean: its markdown (code
+    blocks aside) and its code cells' strings and comments."""
+    for k, cell in enumerate(nb.cells):
+        if cell.cell_type == "markdown":
+            yield f"cell {k}", re.sub(r"```.*?```", " ", cell.source, flags=re.S), True
+        elif cell.cell_type == "code":
+            yield f"cell {k}", _strings_and_comments(cell.source), False
+
+
+def notebook_detached_particles(nb) -> list[str]:
+    return [f"{label}: {hit!r}" for label, text, _ in korean_texts(nb)
+            for hit in detached_particles(text)]
+
+
+def forbidden_variants(glossary_text: str) -> dict[str, str]:
+    """{forbidden variant: the term to use} from the glossary's table (third column, "쓰지 않는
+    말", comma separated)."""
+    found = {}
+    for line in glossary_text.splitlines():
+        cols = [c.strip() for c in line.strip().strip("|").split("|")]
+        header = cols[2:3] == ["쓰지 않는 말"]
+        if len(cols) >= 3 and cols[2] and not set(cols[2]) <= set("-: ") and not header:
+            for variant in cols[2].split(","):
+                found[variant.strip()] = cols[0]
+    return found
+
+
+def glossary_slips(text: str, variants: dict[str, str], prose: bool = True) -> list[str]:
+    """Each forbidden variant in ``text`` (outside quotations when ``prose``: a quoted lecture
+    keeps its words), with the term to use."""
+    text = _QUOTED.sub(" ", text) if prose else text
+    return [f"{v!r} (use {term!r})" for v, term in variants.items() if v in text]
+
+
+def notebook_glossary_slips(nb, variants: dict[str, str]) -> list[str]:
+    return [f"{label}: {slip}" for label, text, prose in korean_texts(nb)
+            for slip in glossary_slips(text, variants, prose)]
+
+
+def _png_or_gif_width(data: str) -> tuple[str, int] | None:
+    import base64
+    import struct
+    raw = base64.b64decode(data[:64])
+    if raw[:8] == b"\x89PNG\r\n\x1a\n":
+        return "png", struct.unpack(">I", raw[16:20])[0]
+    if raw[:4] == b"GIF8":
+        return "gif", struct.unpack("<H", raw[6:8])[0]
+    return None
+
+
+#: Least width (px) of a MuJoCo picture and of an animation (GIF) in an executed notebook.
+RENDER_WIDTH, GIF_WIDTH = 800, 480
+
+
+def narrow_renders(renders) -> list[str]:
+    """Each render (outputs found by :func:`lab.notebook.find_renders`) narrower than
+    :data:`RENDER_WIDTH` (a still) or :data:`GIF_WIDTH` (an animation); HTML-wrapped images
+    are read from their ``src``."""
+    narrow = []
+    for out in renders:
+        data = out.get("data", {})
+        blobs = [data[m] for m in ("image/png", "image/gif") if m in data]
+        html = data.get("text/html", "")
+        html = html if isinstance(html, str) else "".join(html)
+        blobs += re.findall(r"base64,([A-Za-z0-9+/=]{64})", html)
+        for blob in blobs:
+            blob = blob if isinstance(blob, str) else "".join(blob)
+            kind_width = _png_or_gif_width(blob.replace("\n", ""))
+            if kind_width is None:
+                continue
+            kind, width = kind_width
+            least = GIF_WIDTH if kind == "gif" else RENDER_WIDTH
+            if width < least:
+                narrow.append(f"{kind} {width} px < {least} px")
+    return narrow
+
+
+SUMMARY_MARK = "# 이 절의 종합 점검"
+
+
+def _string_lines(source: str) -> set[int]:
+    """Line numbers (0-based) inside multi-line string literals (an MJCF model's text)."""
+    inside = set()
+    try:
+        for tok in tokenize.generate_tokens(io.StringIO(source).readline):
+            if tok.type == tokenize.STRING and tok.end[0] > tok.start[0]:
+                inside.update(range(tok.start[0], tok.end[0]))  # 0-based: lines after the first
+    except (tokenize.TokenError, IndentationError, SyntaxError):
+        pass
+    return inside
+
+
+def teaching_cells(nb) -> list[tuple[int, int]]:
+    """(index, lines) of each teaching code cell: visible code cells but the first (imports and
+    set-up) and the summary checks ("# 이 절의 종합 점검"); lines are the non-blank lines not
+    inside a multi-line string (a model's text is read as the model, not as code)."""
+    found, first = [], True
+    for k, cell in enumerate(nb.cells):
+        if cell.cell_type != "code":
+            continue
+        if first:
+            first = False
+            continue
+        source = visible_source(cell)
+        if not source.strip() or source.lstrip().startswith(SUMMARY_MARK):
+            continue
+        skip = _string_lines(source)
+        lines = [ln for n, ln in enumerate(source.splitlines()) if ln.strip() and n not in skip]
+        found.append((k, len(lines)))
+    return found
+
+
+#: Idioms a first-year does not read, kept out of teaching cells (issue 18).
+HARD_IDIOMS = ("einsum", "moveaxis", "np.angle(np.exp(", ".mT", "swapaxes")
+
+
+def hard_idioms(nb) -> list[str]:
+    return [f"cell {k}: {idiom}" for k, _ in teaching_cells(nb)
+            for idiom in HARD_IDIOMS if idiom in nb.cells[k].source]
