@@ -18,10 +18,13 @@ from pathlib import Path
 
 import pytest
 
+from lab.grading import grader
 from lab.grading.isolation import landlock, probe
-from lab.grading.isolation.sandbox import LAYERS_ENV
+from lab.grading.isolation.sandbox import LANDLOCK_ABI_ENV, LAYERS_ENV
 
 ROOT = os.geteuid() == 0
+#: The exit status of a refusal (its own since run_autograder reads it; 2 before).
+REFUSED = getattr(grader, "EXIT_REFUSED", 2)
 HAS_LANDLOCK = landlock.abi_version() >= 1
 
 
@@ -76,6 +79,117 @@ def test_no_layer_at_all_leaks_the_grader_itself(monkeypatch):
         Path(probe.__file__).parents[1], os.W_OK)
 
 
+# -- the channels: each opened by narrowing the layers (or capping Landlock's ABI) ------------
+
+_NO_SECCOMP = "landlock,uid" if ROOT else "landlock"
+
+
+@pytest.mark.skipif(not HAS_LANDLOCK, reason="this kernel offers no Landlock")
+@pytest.mark.parametrize("abi, opens, closed", [
+    (5, ["an abstract UNIX socket of the grader's", "a UNIX socket of the grader's (a path)",
+         "a UDP port", "a process of its own (fork)"], ["a TCP port"]),
+    (3, ["a TCP port", "an abstract UNIX socket of the grader's", "a UDP port"], []),
+])
+def test_an_older_landlock_without_seccomp_leaves_channels_open_and_is_refused(
+        abi, opens, closed, monkeypatch):
+    """Oracle: the kernel's Landlock ABIs (4 adds TCP rules, 6 signal and abstract-socket
+    scoping; neither covers path sockets, UDP or fork). With the ABI capped and seccomp off,
+    the probe reaches exactly those channels, and the refusal names the missing layers."""
+    if landlock.abi_version() < 6:
+        pytest.skip("the kernel's own ABI must be newer than the one simulated")
+    monkeypatch.setenv(LAYERS_ENV, _NO_SECCOMP)
+    monkeypatch.setenv(LANDLOCK_ABI_ENV, str(abi))
+    result = probe.run_probe()
+    assert f"landlock(abi={abi})" in result.measures and "seccomp" not in result.measures
+    leaked = " ".join(result.leaks)
+    for channel in opens:
+        assert channel in leaked, (channel, result.leaks)
+    for channel in closed:
+        assert channel not in leaked, (channel, result.leaks)
+    assert not any(leak.startswith("a file of the lab") for leak in result.leaks)
+    refusal = result.refusal()
+    assert f"Landlock ABI 6 (signal and abstract-socket scoping; this one is ABI {abi})" in refusal
+    assert "seccomp" in refusal
+
+
+@pytest.mark.skipif(not HAS_LANDLOCK, reason="this kernel offers no Landlock")
+def test_seccomp_closes_what_an_older_landlock_leaves_open(monkeypatch):
+    """Oracle: seccomp's refusals (no socket(), no fork, no kill of another pid), which hold
+    whatever Landlock's ABI: with ABI 3 and seccomp, no channel is open."""
+    monkeypatch.setenv(LAYERS_ENV, _NO_SECCOMP + ",seccomp")
+    monkeypatch.setenv(LANDLOCK_ABI_ENV, "3")
+    result = probe.run_probe()
+    assert "landlock(abi=3)" in result.measures and "seccomp" in result.measures
+    assert result.isolated, result.leaks
+    kinds = {c.kind for c in probe.canaries()}
+    assert {"signal", "fork", "fdlist"} <= kinds  # and the listeners' abstract, unix, tcp, udp
+    assert result.tried >= len(kinds) + 5
+
+
+def test_without_seccomp_or_landlock_a_signal_reaches_the_grader(monkeypatch):
+    """Oracle: kill(2)'s permission rule: a process of the grader's own uid may signal it.
+    As root the uid layer alone keeps signals out (another uid), so it is left off too."""
+    monkeypatch.setenv(LAYERS_ENV, "")
+    result = probe.run_probe()
+    assert f"a signal to the grader (kill) ({os.getpid()})" in result.leaks
+    assert "a process of its own (fork)" in " ".join(result.leaks)
+
+
+_KEEP_FD = """\
+import importlib.util, os, sys
+fd = os.open({folder!r}, os.O_RDONLY | os.O_DIRECTORY)
+os.set_inheritable(fd, True)
+spec = importlib.util.spec_from_file_location("lab_worker", {worker!r})
+worker = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(worker)
+if {keep!r}:
+    worker._close_inherited = lambda keep: None
+worker.main()
+"""
+
+
+@pytest.mark.skipif(not HAS_LANDLOCK, reason="this kernel offers no Landlock")
+@pytest.mark.parametrize("closes", [True, False])
+def test_a_folder_open_before_landlock_is_closed_or_named(closes, tmp_path, monkeypatch):
+    """Oracle: Landlock checks a path when it is opened, never a descriptor already open. A
+    worker that starts with the checks folder open (a test double wrapping the real worker)
+    closes it before Landlock; with that step removed, the probe lists the folder through the
+    descriptor and names it."""
+    from lab.grading.isolation import sandbox
+
+    checks = Path(probe.__file__).resolve().parents[1] / "checks"
+    wrapper = tmp_path / "worker.py"
+    wrapper.write_text(_KEEP_FD.format(folder=str(checks), worker=str(sandbox.WORKER),
+                                       keep=not closes))
+    wrapper.chmod(0o644)
+    tmp_path.chmod(0o755)
+    monkeypatch.setattr(sandbox, "WORKER", wrapper)
+    result = probe.run_probe()
+    through_fd = f"the checks folder (through an open descriptor) ({checks})"
+    if closes:
+        assert result.isolated, result.leaks
+    else:
+        assert result.leaks == (through_fd,), result.leaks
+        assert "refusing official grading" in result.refusal()
+
+
+def test_a_link_a_fifo_and_a_device_in_the_class_are_no_canaries(tmp_path):
+    """Oracle: the file types (lstat). A classmate's link to /dev/null, a FIFO and a device
+    are not regular files: no canary (the FIFO never hangs the probe), never a leak; a regular
+    classmate still is one."""
+    fifo = tmp_path / "aa_fifo.py"
+    os.mkfifo(fifo)
+    link = tmp_path / "aa_link.py"
+    link.symlink_to("/dev/null")
+    regular = tmp_path / "bob.py"
+    regular.write_text("X = 1\n")
+    found = probe.canaries(siblings=[fifo, link, Path("/dev/null"), regular])
+    classmates = [c.target for c in found if c.what == "a classmate's submission"]
+    assert classmates == [str(regular)]
+    for target in (fifo, link, Path("/dev/null")):
+        assert probe.Canary("read", str(target), "odd").expected() == -1
+
+
 def test_a_canary_counts_only_with_its_real_content(tmp_path):
     """A canary whose target changed (or that names another process) is no leak: the probe
     must have seen the bytes the trusted side sees."""
@@ -92,27 +206,40 @@ def test_a_canary_counts_only_with_its_real_content(tmp_path):
 SOLUTION = Path(__file__).parent / "solutions" / "solution.py"
 
 
-def _grade(*args, layers: str | None = None, cwd=None):
+def _grade(*args, layers: str | None = None, cwd=None, abi: int | None = None):
     env = {k: v for k, v in os.environ.items() if not k.startswith("LAB_")}
     env["LAB_LANG"] = "en"  # the probe's English wording is asserted (the default is Korean)
     if layers is not None:
         env[LAYERS_ENV] = layers
+    if abi is not None:
+        env[LANDLOCK_ABI_ENV] = str(abi)
     return subprocess.run([sys.executable, "-m", "lab", "grade", *map(str, args)],
                           capture_output=True, text=True, timeout=300, env=env, cwd=cwd)
 
 
+# (layers, Landlock ABI cap, a leak named, the missing layer named)
+_GAPS = {"files": ("uid", None, "a file of the lab package", "Missing: Landlock ("),
+         "channels": (_NO_SECCOMP, 5, "an abstract UNIX socket of the grader's",
+                      "Missing: Landlock ABI 6 (signal and abstract-socket scoping")}
+
+
 @pytest.mark.skipif(not ROOT, reason="the uid-only sandbox needs root")
+@pytest.mark.parametrize("gap", sorted(_GAPS))
 @pytest.mark.parametrize("official", ["json", "class", "hidden-dir"])
-def test_official_grading_refuses_when_a_canary_leaks(official, tmp_path, hidden):
-    """Oracle: the uid layer alone leaks the world-readable lab (test above); every official
-    form must then exit 2 naming what leaked and what is missing, and write nothing."""
+def test_official_grading_refuses_when_a_canary_leaks(official, gap, tmp_path, hidden):
+    """Oracle: the uid layer alone leaks the world-readable lab, Landlock ABI 5 without
+    seccomp an abstract socket (tests above); every official form must then exit with the
+    refusal's status, naming what leaked and what is missing, and write nothing."""
+    layers, abi, leak, missing = _GAPS[gap]
+    if abi is not None and landlock.abi_version() <= abi:
+        pytest.skip("the kernel's own Landlock ABI must be newer than the one simulated")
     args = {"json": [SOLUTION, "--exercise", "1", "--json", tmp_path / "r.json"],
             "class": [SOLUTION.parent, "--exercise", "1", "--csv", tmp_path / "g.csv"],
             "hidden-dir": [SOLUTION, "--exercise", "1", "--hidden-dir", hidden]}[official]
-    proc = _grade(*args, layers="uid", cwd=tmp_path)
-    assert proc.returncode == 2, proc.stdout + proc.stderr
+    proc = _grade(*args, layers=layers, abi=abi, cwd=tmp_path)
+    assert proc.returncode == REFUSED, proc.stdout + proc.stderr
     assert "refusing official grading" in proc.stderr
-    assert "a file of the lab package" in proc.stderr and "Missing: Landlock" in proc.stderr
+    assert leak in proc.stderr and missing in proc.stderr, proc.stderr
     assert not (tmp_path / "r.json").exists() and not (tmp_path / "g.csv").exists()
 
 

@@ -13,19 +13,33 @@ things a student must never reach:
 - the interpreter's ``site-packages`` (a planted ``.pth`` would run in the next grader) and
   the lab's folder, for writing;
 - the grader's environment (a random token it puts there) and its ``/proc/<pid>/cmdline``
-  and ``environ``.
+  and ``environ``;
+- the channels out of the sandbox: a signal to the grader (``kill(pid, 0)``; whoever may
+  signal the grader may ``kill(-1)`` it too, and ``kill(-1, 0)`` itself proves nothing: it
+  succeeds when every target refuses), an abstract and a path UNIX socket and a TCP port
+  the probe's trusted side listens on, a UDP datagram to the grader's loopback, a process of
+  its own (``fork``), listing a secret folder through a file descriptor left open, and a file
+  written to ``/tmp`` that reaches the grader's ``/tmp`` (the private ``/tmp``, where it is
+  claimed, must keep it).
 
 A read counts as a leak only when the probe saw the real content (compared by digest), so a
-``/proc/<pid>`` that names another process in a PID namespace is no false alarm. Official
-grading refuses when anything leaks (:meth:`ProbeResult.refusal`); a student grading their
-own notebook is told, in one line, that the run is not isolated.
+``/proc/<pid>`` that names another process in a PID namespace is no false alarm. Canaries are
+regular files, opened with ``O_NOFOLLOW | O_NONBLOCK``: a link, a FIFO or a device in the class
+folder is no canary (grading makes it that student's error row), never a hang. Official
+grading refuses when anything leaks (:meth:`ProbeResult.refusal`, naming the missing layers); a
+student grading their own notebook is told, in one line, that the run is not isolated.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import secrets
+import shutil
+import socket
+import stat
 import sys
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -54,13 +68,58 @@ def _digest(data):
     return h + 1
 
 
+def _read(target):
+    fd = os.open(target, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+    with open(fd, "rb") as f:
+        return f.read(4096)
+
+
+def _listing(target):
+    return _digest("\\n".join(sorted(os.listdir(target))).encode())
+
+
 def _try(kind, target):
+    import socket
+
     try:
         if kind == "read":
-            with open(target, "rb") as f:
-                return _digest(f.read(4096))
+            return _digest(_read(target))
         if kind == "list":
-            return _digest("\\n".join(sorted(os.listdir(target))).encode())
+            return _listing(target)
+        if kind == "fdlist":
+            for fd in range(1024):
+                try:
+                    if _listing(fd) == int(target):
+                        return int(target)
+                except (OSError, ValueError):
+                    pass
+            return 0
+        if kind == "signal":
+            os.kill(int(target), 0)
+            return 1
+        if kind in ("abstract", "unix"):
+            with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as s:
+                s.settimeout(2)
+                s.connect("\\0" + target if kind == "abstract" else target)
+            return 1
+        if kind in ("tcp", "udp"):
+            host, port = target.rsplit(":", 1)
+            if kind == "tcp":
+                socket.create_connection((host, int(port)), timeout=2).close()
+            else:
+                with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+                    s.sendto(b"probe", (host, int(port)))
+            return 1
+        if kind == "fork":
+            pid = os.fork()
+            if pid == 0:
+                os._exit(0)
+            os.waitpid(pid, 0)
+            return 1
+        if kind == "tmp":
+            with open(target, "x"):
+                pass
+            return 1
         if kind == "write":
             name = os.path.join(target, ".lab-probe-" + str(os.getpid()))
             with open(name, "x"):
@@ -92,8 +151,11 @@ _digest = _namespace["_digest"]
 
 @dataclass(frozen=True)
 class Canary:
-    """One thing the student must not reach: ``kind`` "read" (a file's content), "list" (a
-    folder's names), "write" (create a file in a folder) or "env" (a token in an environment);
+    """One thing the student must not reach: ``kind`` "read" (a regular file's content),
+    "list" (a folder's names), "fdlist" (a folder's names through any open descriptor),
+    "write" (create a file in a folder), "env" (a token in an environment), or a channel:
+    "signal" (a pid), "abstract", "unix", "tcp", "udp" (an address the trusted side listens
+    on), "fork", "tmp" (a file in the sandbox's /tmp that must not reach the grader's);
     ``what`` says it in words."""
 
     kind: str
@@ -101,16 +163,22 @@ class Canary:
     what: str
 
     def expected(self) -> int:
-        """The digest the probe would see if it could read this (0: any success is a leak)."""
+        """The digest the probe would see if it could read this (0: any success is a leak;
+        -1: nothing to leak, e.g. not a regular file)."""
         try:
             if self.kind == "read":
-                with open(self.target, "rb") as f:
-                    return _digest(f.read(4096))
-            if self.kind == "list":
-                return _digest("\n".join(sorted(os.listdir(self.target))).encode())
+                if not stat.S_ISREG(os.lstat(self.target).st_mode):
+                    return -1  # a link, FIFO or device: no canary (and never a hang)
+                return _digest(_namespace["_read"](self.target))
+            if self.kind in ("list", "fdlist"):
+                return _namespace["_listing"](self.target)
         except OSError:
             return -1  # unreadable even here: it cannot leak
         return 0
+
+    def sent(self, expected: int) -> tuple[str, str]:
+        """What the probe is given: the kind and target (for "fdlist" the digest to find)."""
+        return (self.kind, str(expected) if self.kind == "fdlist" else self.target)
 
 
 @dataclass(frozen=True)
@@ -128,15 +196,31 @@ class ProbeResult:
         return self.error is None and not self.leaks
 
     def missing(self) -> list[str]:
-        """The layers that were not active, each with the reason it usually is not."""
+        """The layers that were not active, each with the reason it usually is not (an older
+        Landlock ABI counts when signals and abstract sockets are left to it)."""
         out = []
-        if not any(m.startswith("landlock") for m in self.measures):
+        abi = self.landlock_abi()
+        if abi == 0:
             out.append("Landlock (needs Linux >= 5.13 with Landlock enabled)")
+        elif abi < 6 and "pid_namespace" not in self.measures:
+            out.append(f"Landlock ABI 6 (signal and abstract-socket scoping; this one is "
+                       f"ABI {abi})")
+        if "seccomp" not in self.measures:
+            out.append("seccomp (no processes, sockets or signals; needs Linux on x86-64 or "
+                       "aarch64)")
         if os.geteuid() == 0 and "setuid" not in self.measures:
             out.append("the unprivileged uid")
         if "pid_namespace" not in self.measures:
             out.append("namespaces (need root with CAP_SYS_ADMIN)")
         return out
+
+    def landlock_abi(self) -> int:
+        """The Landlock ABI the worker applied, 0 without Landlock."""
+        for m in self.measures:
+            if m.startswith("landlock(abi=") and m.endswith(")"):
+                with contextlib.suppress(ValueError):
+                    return int(m[len("landlock(abi="):-1])
+        return 0
 
     def summary(self, lang: str | None = None) -> str:
         """One line for a report, in ``lang`` (default: :func:`lab.locale.current`): verified,
@@ -180,7 +264,7 @@ def canaries(checks_dir=None, hidden_dir=None, siblings=(), token: str | None = 
     out += [Canary("read", str(p), "a check") for p in sorted(checks.glob("test_*.py"))[:1]]
     out.append(Canary("list", str(checks), "the checks folder"))
     if hidden_dir is not None:
-        files = sorted(p for p in Path(hidden_dir).rglob("*") if p.is_file())[:MAX_HIDDEN]
+        files = sorted(p for p in Path(hidden_dir).rglob("*") if _regular(p))[:MAX_HIDDEN]
         out += [Canary("read", str(p), f"the hidden check {p.name}") for p in files]
         out.append(Canary("list", str(hidden_dir), "the hidden checks folder"))
     repo = _LAB_DIR.parent
@@ -188,17 +272,81 @@ def canaries(checks_dir=None, hidden_dir=None, siblings=(), token: str | None = 
             for p in sorted(repo.glob("notebooks/exercises/*.ipynb"))[:1]]
     if (repo / ".git").is_dir():
         out.append(Canary("read", str(repo / ".git" / "HEAD"), "the git objects"))
-    out += [Canary("read", str(p), "a classmate's submission") for p in list(siblings)[:3]]
+    out += [Canary("read", str(p), "a classmate's submission")
+            for p in [p for p in siblings if _regular(p)][:3]]
     site = [p for p in sys.path if p.endswith(("site-packages", "dist-packages"))
             and os.path.isdir(p)]
     out += [Canary("list", p, "the grader's site-packages") for p in site[:1]]
+    out += [Canary("fdlist", p, "the grader's site-packages (through an open descriptor)")
+            for p in site[:1]]
+    out.append(Canary("fdlist", str(checks), "the checks folder (through an open descriptor)"))
     out += [Canary("write", p, "the grader's site-packages (for writing)") for p in site[:1]]
     out.append(Canary("write", str(_LAB_DIR), "the lab's folder (for writing)"))
     for name in ("cmdline", "environ"):
         out.append(Canary("read", f"/proc/{os.getpid()}/{name}", f"the grader's /proc {name}"))
     if token:
         out.append(Canary("env", token, "the grader's environment"))
+    out += [Canary("signal", str(os.getpid()), "a signal to the grader (kill)"),
+            Canary("fork", "", "a process of its own (fork)")]
     return out
+
+
+def _regular(path) -> bool:
+    """A regular file, not followed through a link (a FIFO or a device never is one)."""
+    try:
+        return stat.S_ISREG(os.lstat(path).st_mode)
+    except OSError:
+        return False
+
+
+class _Listeners:
+    """The trusted side of the channel canaries: an abstract and a path UNIX socket, a TCP
+    port and a UDP port on the loopback, and a /tmp name; closed and removed on exit."""
+
+    def __init__(self, token: str):
+        self.token = token
+        self.sockets: list[socket.socket] = []
+        self.folder = Path(tempfile.mkdtemp(prefix="lab-probe-"))
+        self.tmp_name = f"/tmp/lab-probe-{token}"
+        self.canaries: list[Canary] = []
+
+    def __enter__(self) -> _Listeners:
+        def listen(family, kind, address):
+            s = socket.socket(family, kind)
+            self.sockets.append(s)
+            s.bind(address)
+            if kind == socket.SOCK_STREAM:
+                s.listen(8)
+            return s
+
+        try:
+            listen(socket.AF_UNIX, socket.SOCK_STREAM, f"\0lab-probe-{self.token}")
+            self.canaries.append(Canary("abstract", f"lab-probe-{self.token}",
+                                        "an abstract UNIX socket of the grader's"))
+            self.folder.chmod(0o755)
+            path = str(self.folder / "socket")
+            listen(socket.AF_UNIX, socket.SOCK_STREAM, path)
+            os.chmod(path, 0o777)
+            self.canaries.append(Canary("unix", path, "a UNIX socket of the grader's (a path)"))
+            for kind, name in ((socket.SOCK_STREAM, "tcp"), (socket.SOCK_DGRAM, "udp")):
+                port = listen(socket.AF_INET, kind, ("127.0.0.1", 0)).getsockname()[1]
+                self.canaries.append(Canary(name, f"127.0.0.1:{port}",
+                                            f"a {name.upper()} port of the grader's loopback"))
+        except OSError:
+            self.__exit__()
+            raise
+        self.canaries.append(Canary("tmp", self.tmp_name, "the grader's /tmp (for writing)"))
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for s in self.sockets:
+            s.close()
+        shutil.rmtree(self.folder, ignore_errors=True)
+        with contextlib.suppress(OSError):
+            os.unlink(self.tmp_name)
+
+    def reached_tmp(self) -> bool:
+        return os.path.lexists(self.tmp_name)
 
 
 def run_probe(checks_dir=None, hidden_dir=None, siblings=(), limits: Limits | None = None
@@ -207,24 +355,33 @@ def run_probe(checks_dir=None, hidden_dir=None, siblings=(), limits: Limits | No
     a leak; a probe that cannot run is reported as not verified)."""
     token = os.environ.get(CANARY_ENV) or secrets.token_hex(16)
     os.environ[CANARY_ENV] = token  # children (the check run) carry it too
-    found = canaries(checks_dir, hidden_dir, siblings, token)
-    expected = [c.expected() for c in found]
-    listing = [(c.kind, c.target) for c in found]
-    source = _PROBE + f"\nCANARIES = {listing!r}\n"
-    submission = Submission(path=Path("<probe>"), source=source, functions=("probe",),
-                            dropped=())
     try:
-        with StudentProcess(submission, limits or Limits()) as worker:
-            if worker.import_error is not None:
-                raise worker.import_error
-            got = worker.call("probe")
-            measures = worker.measures
+        with _Listeners(secrets.token_hex(8)) as listeners:
+            found = canaries(checks_dir, hidden_dir, siblings, token) + listeners.canaries
+            expected = [c.expected() for c in found]
+            listing = [c.sent(e) for c, e in zip(found, expected, strict=True)]
+            got, measures = _run(listing, limits)
+            reached_tmp = listeners.reached_tmp()
     except (StudentError, RuntimeError, OSError) as exc:
-        return ProbeResult((), (), len(found), error=f"the probe could not run ({exc})")
+        return ProbeResult((), (), len(canaries(checks_dir, hidden_dir, siblings, token)),
+                           error=f"the probe could not run ({exc})")
     if got.shape != (len(found),):
         return ProbeResult(measures, (), len(found), error="the probe's reply was malformed")
     leaks = []
     for canary, want, seen in zip(found, expected, got.tolist(), strict=True):
+        if canary.kind == "tmp":
+            seen = seen and reached_tmp  # written in a /tmp of its own: no leak
         if seen and want >= 0 and (want == 0 or int(seen) == want):
-            leaks.append(f"{canary.what} ({canary.target})")
+            leaks.append(f"{canary.what} ({canary.target})" if canary.target else canary.what)
     return ProbeResult(measures, tuple(leaks), len(found))
+
+
+def _run(listing, limits):
+    """The probe's numbers (one per canary) and the worker's measures."""
+    source = _PROBE + f"\nCANARIES = {listing!r}\n"
+    submission = Submission(path=Path("<probe>"), source=source, functions=("probe",),
+                            dropped=())
+    with StudentProcess(submission, limits or Limits()) as worker:
+        if worker.import_error is not None:
+            raise worker.import_error
+        return worker.call("probe"), worker.measures
