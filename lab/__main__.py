@@ -1,14 +1,51 @@
-"""The lab's command line: ``python -m lab SUBCOMMAND``.
+"""The lab's command line: ``kinlab SUBCOMMAND`` (or ``python -m lab SUBCOMMAND``).
 
 Thin by design: each subcommand parses its arguments, calls one library function, prints the
-result and sets the exit code (0 success, 1 a check failed, 2 bad input).
+result and sets the exit code (0 success, 1 a check failed, 2 bad input; ``grade``: 3 when
+official grading is refused because the sandbox is not isolated).
+
+The trusted process runs nothing from the working directory: before its first other import
+this module takes the working directory ('' or its path, which ``python -m`` and ``python -c``
+put first on ``sys.path``) off ``sys.path``, so a student's ``argparse.py``, ``json.py`` or
+``numpy.py`` in a class folder one grades from is never imported. What runs before this
+module cannot be helped from inside it: ``python -m lab`` itself finds a ``lab.py`` (or a
+``lab/``) in the working directory first, and Python's start-up (``site``, ``runpy``: frozen
+modules in CPython >= 3.11, found before ``sys.path``) runs first. Hence grade with the console
+script ``kinlab`` (its ``sys.path[0]`` is its own bin folder) or ``python -I -m lab``.
 """
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
+
+
+def _off_working_directory() -> None:
+    """Take the working directory ('', '.', or its path) off ``sys.path``: the lab, its
+    dependencies and the standard library never come from there (the ``lab`` package, once
+    imported, finds its submodules through its own ``__path__``)."""
+    import os  # loaded at start-up already (site imports it): nothing is looked up
+
+    try:
+        here = os.path.realpath(os.getcwd())
+    except OSError:  # the working directory is gone: only the relative entries can be it
+        here = None
+    sys.path[:] = [p for p in sys.path if p not in ("", os.curdir)
+                   and (here is None or not _same(p, here))]
+
+
+def _same(entry: str, here: str) -> bool:
+    import os
+
+    try:
+        return os.path.realpath(entry) == here
+    except (OSError, ValueError):
+        return False
+
+
+_off_working_directory()
+
+import argparse  # noqa: E402  (after: the working directory is off sys.path)
+import json  # noqa: E402
 
 
 class _BadInput(Exception):
@@ -171,7 +208,7 @@ def _cmd_grade(args) -> int:
     lang = _use_lang(args.lang)
     if args.check_isolation:
         from lab.grading.grader import CHECKS_DIR
-        from lab.grading.probe import run_probe
+        from lab.grading.isolation.probe import run_probe
         from lab.locale import say
 
         result = run_probe(CHECKS_DIR, args.hidden_dir)
@@ -193,8 +230,9 @@ def _cmd_grade(args) -> int:
             target, jobs=args.jobs, json_path=args.json, csv_path=args.csv,
             exercises=args.exercise, include_hidden=not args.no_hidden,
             hidden_dir=args.hidden_dir, lang=lang)
-    except grader.IsolationError as exc:
-        raise _BadInput(str(exc)) from None
+    except grader.IsolationError as exc:  # its own exit code: run_autograder reads it
+        print(f"error: {exc}", file=sys.stderr)
+        return grader.EXIT_REFUSED
     except (ValueError, grader.GraderError) as exc:  # messages may quote a student's file
         raise _BadInput(report.safe_text(exc, report.BLOCK_CHARS, lines=True)) from None
     except OSError as exc:  # not one of the grader's own operations: name the file that failed
@@ -216,11 +254,17 @@ def _missing_extra(command: str, exc: ModuleNotFoundError) -> _BadInput:
 
 
 def _cmd_gradescope(args) -> int:
+    if args.all and args.exercise:
+        raise _BadInput("give either --exercise N or --all, not both")
     try:
-        from lab.grading.gradescope import build
+        from lab.grading.gradescope import build, build_all
 
-        print(build(args.out, hidden_dir=args.hidden_dir, exercises=args.exercise,
-                    lang=args.lang))
+        if args.all:
+            for path in build_all(args.out, hidden_dir=args.hidden_dir, lang=args.lang):
+                print(path)
+        else:
+            print(build(args.out, hidden_dir=args.hidden_dir, exercises=args.exercise,
+                        lang=args.lang))
     except ModuleNotFoundError as exc:
         raise _missing_extra("gradescope", exc) from None
     except OSError as exc:
@@ -406,15 +450,24 @@ def build_parser() -> argparse.ArgumentParser:
         description="Grade a student's notebook or .py with the exercise checks: the student's "
         "functions run in an isolated process, each check is compared with MuJoCo or "
         "mathematics and scores partial credit per case. Prints the report, exercise by "
-        "exercise. Exit 0 for full marks, 1 otherwise, 2 on bad input. Given a folder, grades "
-        "every *.ipynb and *.py in it (--jobs at a time) and prints a summary; exit 0 if every "
-        "file could be graded, 1 if not. The --json and --csv files of an earlier run are "
-        "removed first: a run that fails leaves none. Before grading, a sandboxed probe "
-        "checks that the student's code can reach nothing but the standard library, numpy "
-        "and its scratch folder; official grading (--json, a folder, --hidden-dir) refuses "
-        "with exit 2 when it can. Without --exercise, each file is graded on the exercise its "
-        "notebook records (release writes it into the notebook's metadata), else on the "
-        "exercises whose functions it defines, else on all; the report says which and why.",
+        "exercise. Exit 0 for full marks, 1 otherwise, 2 on bad input, 3 when official grading "
+        "is refused. Official grading (a folder, --json, --hidden-dir) grades the assignment "
+        "the instructor names with --exercise N, whatever a file records (exit 2 without it); "
+        "a file that looks like another exercise's work (its notebook records another "
+        "exercise, or it defines another exercise's functions) is graded on the assignment "
+        "and flagged in the gradebook's flag column and in its feedback. Given a folder, "
+        "grades every *.ipynb and *.py in it (--jobs at a time), each under a name of its own "
+        "(the file's stem, else its name when two would clash), and prints a summary; exit 0 "
+        "if every file could be graded, 1 if not. The --json and --csv files of an earlier "
+        "run are removed first: a run that fails leaves none. Before grading, a sandboxed "
+        "probe checks that the student's code can reach nothing but the standard library, "
+        "numpy and its scratch folder; official grading refuses with exit 3 when it can. "
+        "Checking one's own notebook (a single file, no --json) without --exercise grades the "
+        "exercise its notebook records (release writes it into the metadata), else the "
+        "exercises whose functions it defines, else all; the report says which and why. "
+        "Grade as `kinlab grade …` or `python -I -m lab grade …`, not `python -m lab` from "
+        "the class folder: -m puts the working directory first on sys.path, where a "
+        "student's lab.py would run as the grader before any of the lab's code can stop it.",
     )
     p.add_argument("submission", metavar="SUBMISSION", nargs="?",
                    help="the notebook or .py file, or a folder of them (a class)")
@@ -422,8 +475,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="only run the sandbox probe and print what the student's code could "
                    "reach here (exit 0 isolated, 1 not)")
     p.add_argument("--exercise", type=int, action="append", metavar="N",
-                   help="grade only exercise N (repeatable; default: the exercise the notebook "
-                   "records, else those whose functions the file defines, else all)")
+                   help="the assignment: grade exercise N (repeatable; required for official "
+                   "grading; for one's own notebook the default is the exercise it records, "
+                   "else those whose functions it defines, else all)")
     p.add_argument("--json", metavar="PATH",
                    help="also write Gradescope's results.json to PATH (for a folder: one "
                    "STUDENT.json per submission in the folder PATH)")
@@ -444,16 +498,22 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "gradescope",
         help="build the Gradescope autograder zip (setup.sh, run_autograder, the lab)",
-        description="Write the Gradescope autograder bundle: setup.sh (Python and the lab in "
-        "a venv), run_autograder (grades the first notebook or .py of the submission and "
-        "always leaves a valid results.json) and the lab's source. Prints the zip's path.",
+        description="Write the Gradescope autograder bundle of an assignment: setup.sh "
+        "(Python and the lab in a venv), run_autograder (grades the first notebook or .py of "
+        "the submission on the assignment's exercises, whatever the file records, and always "
+        "leaves a valid results.json) and the lab's source. The assignment is named: "
+        "--exercise N (repeatable) or --all (one zip per exercise with checks); without, exit "
+        "2. Prints the zip's path (each, for --all).",
     )
     p.add_argument("--out", default="autograder.zip", metavar="FILE",
-                   help="the zip to write (default: autograder.zip)")
+                   help="the zip to write (default: autograder.zip); with --all, NAME.zip "
+                   "gives NAME-exN.zip, a folder DIR/autograder-exN.zip")
     p.add_argument("--hidden-dir", metavar="DIR",
                    help="a folder of instructor check files to bundle as hidden checks")
     p.add_argument("--exercise", type=int, action="append", metavar="N",
-                   help="grade only exercise N (repeatable; for an assignment per exercise)")
+                   help="the assignment: grade exercise N (repeatable)")
+    p.add_argument("--all", action="store_true",
+                   help="write one bundle per exercise with checks (one assignment each)")
     p.add_argument("--lang", type=_lang, default="ko", metavar="LANG",
                    help="the students' feedback language: ko (Korean, default) or en "
                    "(English); LAB_LANG in the assignment's environment overrides it")

@@ -70,6 +70,9 @@ DEFAULT_TIMEOUT = 480.0
 GRACE = 10.0
 #: File types a submission may have.
 SUFFIXES = (".ipynb", ".py")
+#: ``python -m lab grade``'s exit code when official grading is refused because the sandbox is
+#: not isolated (:class:`IsolationError`); Gradescope's ``run_autograder`` knows a refusal by it.
+EXIT_REFUSED = 3
 
 _PYTEST_INI = "[pytest]\n# the grader's own configuration: the repository's pytest settings do " \
               "not apply to a grading run\naddopts =\n"
@@ -162,6 +165,10 @@ class GradeResult:
     #: The language of the feedback (``"ko"`` / ``"en"``); the report is written in it
     #: (None: the language in use when it is formatted).
     lang: str | None = None
+    #: Why this file looks like another exercise's than the one it was graded on (its record,
+    #: or the functions it defines; see :func:`assignment_flag`), in words; "" when it does
+    #: not. The gradebook's ``flag`` column and a line of the feedback.
+    flag: str = ""
 
     @property
     def score(self) -> float:
@@ -498,6 +505,42 @@ def choose_exercises(submission, table: dict[int, frozenset[str]],
     return None, say("report.select_none", note=prefix), False
 
 
+def assignment_flag(submission, table: dict[int, frozenset[str]],
+                    assignment: Iterable[int] | None) -> str:
+    """Why ``submission`` looks like another exercise's work than the ``assignment`` it is
+    graded on (the exercises the instructor named), in words; "" when it does not, or when no
+    assignment was named.
+
+    By its record: the notebook's metadata names other exercises than the assignment (a
+    notebook recording ``[1, 6]`` graded as exercise 1 is flagged). Else by its definitions:
+    the exercises :func:`choose_exercises` would pick from the functions it defines (those it
+    defines completely, else those it defines some of) are none of the assignment's: a ``.py``
+    defining only ``dh_link_transform`` graded as exercise 1. A file that defines the
+    assignment's functions as well as another's (ex5 re-defines ex4's ``dh_link_transform``;
+    one file with every exercise) is not flagged. The flag changes no score.
+    """
+    if assignment is None:
+        return ""
+    named = tuple(sorted(set(assignment)))
+    if not named:
+        return ""
+    recorded = getattr(submission, "exercises", None)
+    if recorded:
+        if set(recorded) == set(named):
+            return ""
+        return say("report.flag_recorded", recorded=_numbers(recorded),
+                   assignment=_numbers(named))
+    inferred, _, _ = choose_exercises(submission, table)  # no record: by its definitions
+    if inferred is None or set(inferred) & set(named):
+        return ""
+    defined = set(getattr(submission, "functions", ()))
+    defined.update(f for b in getattr(submission, "broken", ()) for f in b.defines)
+    functions = sorted(f for n in inferred for f in table.get(n, ()) if f in defined)
+    return say("report.flag_defines", exercises=_numbers(inferred),
+               functions=", ".join(f"{f}()" for f in functions[:6])
+               + (" …" if len(functions) > 6 else ""), assignment=_numbers(named))
+
+
 def grade(submission_path, exercises: Iterable[int] | None = None, include_hidden: bool = True,
           hidden_dir=None, limits=None, *, checks_dir=None,
           timeout: float = DEFAULT_TIMEOUT, lang: str | None = None) -> GradeResult:
@@ -543,8 +586,9 @@ def _grade(submission_path, exercises, include_hidden, hidden_dir, limits, *, ch
     hidden = None
     if hidden_dir is not None and include_hidden:
         hidden = _check_dir(hidden_dir, "hidden checks folder")
-    table = exercise_functions(checks, hidden) if exercises is None else {}
+    table = exercise_functions(checks, hidden)
     chosen, selection, recorded = choose_exercises(submission, table, exercises)
+    flag = assignment_flag(submission, table, chosen if exercises is not None else None)
     exercises = list(chosen) if chosen is not None else None
     limits_json = _limits_json(limits)
 
@@ -588,7 +632,8 @@ def _grade(submission_path, exercises, include_hidden, hidden_dir, limits, *, ch
             results = _parse_results(data, error)
         except (KeyError, TypeError, ValueError) as exc:
             results, error = [], error or say("report.run_malformed", error=repr(exc))
-    if exercises:
+    if exercises:  # the maximum is the assignment's: no check of another exercise counts
+        results = [c for c in results if c.exercise in exercises]
         without = [n for n in exercises if n not in {c.exercise for c in results}]
         if without and results:
             selection += say("report.no_check_one" if len(without) == 1
@@ -596,7 +641,7 @@ def _grade(submission_path, exercises, include_hidden, hidden_dir, limits, *, ch
     return GradeResult(submission=path, checks=results, dropped=dropped,
                        execution_time=time.monotonic() - start, error=error,
                        exercises=tuple(exercises) if exercises else None, selection=selection,
-                       broken=broken, excluded=excluded, lang=lang)
+                       broken=broken, excluded=excluded, lang=lang, flag=flag)
 
 
 @contextmanager
@@ -751,8 +796,8 @@ def verify_isolation(official: bool, siblings: Sequence[Path] = (), *, hidden_di
     result is only reported (a student checking their own notebook is told, in one line, that
     the run is not isolated). ``siblings``: a class's submissions (canaries for each other).
     """
-    from lab.grading.probe import run_probe
-    from lab.grading.sandbox import Limits
+    from lab.grading.isolation.probe import run_probe
+    from lab.grading.isolation.sandbox import Limits
 
     if limits is not None and not isinstance(limits, Limits):
         limits = Limits(**limits)
@@ -775,6 +820,12 @@ def _remove_stale(paths: Iterable[Path]) -> None:
                 pass
 
 
+#: Why official grading without ``--exercise`` is refused (one line).
+NAME_THE_ASSIGNMENT = ("official grading (a folder, --json, --hidden-dir) grades the assignment "
+                       "you name, not the exercise a file claims: add --exercise N (repeat it "
+                       "for an assignment of several exercises)")
+
+
 def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
                     lang: str | None = None, **options) -> tuple[str, bool]:
     """What ``python -m lab grade`` does: grade a file or a folder, write the outputs.
@@ -783,7 +834,11 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
     it) and a one-row gradebook at ``csv_path``; ``ok`` means full marks. A folder (a class):
     every notebook and .py graded ``jobs`` at a time, the gradebook at ``csv_path``, one
     STUDENT.json per submission in the folder ``json_path``, a summary; ``ok`` means every file
-    could be graded. Each file is written once, atomically, by this (trusted) process; the
+    could be graded. Official grading (a folder, ``json_path``, a ``hidden_dir``) needs the
+    assignment named (``exercises=``, ``--exercise``): without it, a ValueError
+    (:data:`NAME_THE_ASSIGNMENT`) before anything is written or removed; each file is then
+    graded on the assignment whatever it records (:attr:`GradeResult.flag` says when it looks
+    like another exercise's). Each file is written once, atomically, by this (trusted) process; the
     files this run will write are removed first, so that when it fails (bad input, broken
     checks) no earlier result is left looking like this run's. ``lang``: the language of the
     feedback and of every file written (default :func:`lab.locale.current`). Returns (the text
@@ -800,10 +855,14 @@ def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
     csv_out = [Path(csv_path)] if csv_path else []
     with _doing("look at the submission", target):
         is_dir = target.is_dir()
+    if (is_dir or json_path or options.get("hidden_dir") is not None) \
+            and not options.get("exercises"):
+        raise ValueError(NAME_THE_ASSIGNMENT)
     if is_dir:
         paths = submissions_in(target)
         folder = Path(json_path) if json_path else None
-        json_out = {p: folder / f"{report.student_name(p, paths)}.json" for p in paths} \
+        json_out = {p: folder / f"{name}.json"
+                    for p, name in zip(paths, report.student_names(paths), strict=True)} \
             if folder else {}
         _remove_stale(csv_out + list(json_out.values()))
         isolation = verify_isolation(True, siblings=paths, **options)

@@ -13,13 +13,17 @@ file's ``output`` fields reach the student, the script's stdout is for the instr
   already imports this bundle's lab); then ``python -m lab.grading.gradescope prepare``
   (:func:`prepare`) builds the students' runtime, locks the rest away and runs the isolation
   probe, whose verdict is printed in the build log;
-- ``run_autograder``: grades the first notebook (else the first ``.py``) of the submission with
-  ``python3 -I -m lab grade FILE --json results/results.json`` (``--exercise N`` when the bundle
-  is for some exercises only, ``--hidden-dir`` when it has hidden checks), with
-  ``LAB_STUDENT_RUNTIME`` naming the runtime, and, whatever happens, leaves a valid
-  ``results.json``: score 0 and the reason when the grading could not finish, and score 0 with
-  the grader's refusal when the grader refused to grade because the sandbox is not isolated
-  (never a silent pass);
+- ``run_autograder``: grades the first notebook (else the first ``.py``; the names listed
+  NUL-separated, so a name holding a newline is one name) of the submission with ``python3 -I
+  -m lab grade --json results/results.json --exercise N … [--hidden-dir …] -- FILE`` (the
+  bundle's assignment baked in: every file is graded on it whatever its notebook records; the
+  path after ``--``, so a file named ``-h`` is a path), with ``LAB_STUDENT_RUNTIME`` naming the
+  runtime, and, whatever happens, leaves a valid ``results.json``: score 0 and the reason when
+  the grading could not finish, and score 0 with the grader's refusal when the grader refused
+  to grade because the sandbox is not isolated (known by its exit code,
+  :data:`lab.grading.grader.EXIT_REFUSED`, not by its text, which a student's output could
+  imitate; never a silent pass). A bundle is built for named exercises only (``--exercise N``,
+  or ``--all``: one zip per exercise, :func:`build_all`);
 - ``source/``: the lab (``lab/``, ``models/``, ``pyproject.toml``, ``README.md``);
 - ``hidden/``: the instructor's hidden checks, when given (``--hidden-dir``).
 
@@ -59,7 +63,7 @@ How it is verified, not assumed: before official grading (``--json``, as ``run_a
 calls it) the grader starts one worker exactly like a student's and lets it try to read
 canaries (:mod:`lab.grading.probe`: a file of the lab, a check, every hidden check, the
 grader's site-packages and ``/proc`` entries and environment). If one is reached, the grader
-refuses (exit 2, naming what leaked and the missing layer) and ``run_autograder`` gives score 0
+refuses (exit 3, naming what leaked and the missing layer) and ``run_autograder`` gives score 0
 with that message as the output. In particular, on a host without Landlock the grader's
 ``/proc/<pid>/cmdline`` is readable and every submission is refused rather than graded on
 trust. :func:`prepare` runs the same probe when the image is built and prints its verdict.
@@ -92,7 +96,7 @@ from typing import TYPE_CHECKING
 from lab import locale
 
 if TYPE_CHECKING:
-    from lab.grading.probe import ProbeResult
+    from lab.grading.isolation.probe import ProbeResult
 
 #: The lab's source tree: the folder holding ``lab/``, ``models/`` and ``pyproject.toml``.
 REPO = Path(__file__).resolve().parents[2]
@@ -102,7 +106,9 @@ GRADING_EXTRAS = ("pytest",)
 RUNTIME_DIR = "student-runtime"
 #: The trees of the runtime: numpy's package and, when the wheel has them, its libraries.
 RUNTIME_TREES = ("numpy", "numpy.libs")
-#: The text that starts the grader's refusal when the sandbox is not isolated.
+#: The text that starts the grader's refusal when the sandbox is not isolated (shown to the
+#: student; ``run_autograder`` knows a refusal by the exit code,
+#: :data:`lab.grading.grader.EXIT_REFUSED`, never by this text).
 REFUSAL = "refusing official grading"
 
 _EPOCH = (1980, 1, 1, 0, 0, 0)  # fixed timestamps: the same source gives the same zip
@@ -207,13 +213,17 @@ os.replace(tmp, path)
   fi
 }
 
-first() {  # the first file of submission/ named *.$1 (sorted), ignoring editor leftovers
-  find "$ROOT/submission" -type f -name "*.$1" ! -path '*/.ipynb_checkpoints/*' \
-    ! -path '*/__MACOSX/*' ! -name '.*' 2>/dev/null | LC_ALL=C sort | head -n 1
+first() {  # SUBMISSION: the first file of submission/ named *.$1 (in byte order), ignoring
+  # editor leftovers; the names NUL-separated all the way, so a name holding a newline is one
+  local found=()
+  mapfile -d '' -t found < <(find "$ROOT/submission" -type f -name "*.$1" \
+    ! -path '*/.ipynb_checkpoints/*' ! -path '*/__MACOSX/*' ! -name '.*' -print0 2>/dev/null \
+    | LC_ALL=C sort -z)
+  SUBMISSION="${found[0]:-}"
 }
 
-SUBMISSION="$(first ipynb)"
-if [ -z "$SUBMISSION" ]; then SUBMISSION="$(first py)"; fi
+first ipynb
+if [ -z "$SUBMISSION" ]; then first py; fi
 if [ -z "$SUBMISSION" ]; then
   echo "no .ipynb or .py file in $ROOT/submission"
   fallback "$MSG_NO_FILE"
@@ -225,17 +235,19 @@ if [ -d "$ROOT/source/hidden" ]; then ARGS+=(--hidden-dir "$ROOT/source/hidden")
 cd "$ROOT" || exit 0
 LOG="$(mktemp)"
 OUT="$(mktemp)"
-python3 -I -m lab grade "$SUBMISSION" --json "$RESULTS" --lang "$LAB_LANG" "${ARGS[@]}" \
+# the path after "--": a file named "-h" or "a<newline>-h<newline>b.py" is a path, not an option
+python3 -I -m lab grade --json "$RESULTS" --lang "$LAB_LANG" "${ARGS[@]}" -- "$SUBMISSION" \
   >"$OUT" 2>"$LOG"
 STATUS=$?
 cat "$OUT"
 cat "$LOG" >&2
-if grep -q -h "@REFUSAL@" "$LOG" "$OUT"; then
-  # not isolated: no score rather than one that cannot be trusted, whatever the exit code
+if [ "$STATUS" -eq @REFUSED@ ]; then
+  # the grader's exit code for "not isolated" (nothing the student's code prints can set it:
+  # the probe refuses before any of it runs): no score rather than one that cannot be trusted
   echo "the grader refused to grade (exit code $STATUS); writing a score of 0"
   fallback "$MSG_REFUSED
 
-$(grep -h -m 5 -A 3 "@REFUSAL@" "$LOG" "$OUT" | cut -c 1-4000)"
+$(head -c 4000 "$LOG")"
 elif [ "$STATUS" -gt 1 ] || ! python3 -I -c '
 import json, sys
 data = json.load(open(sys.argv[1], encoding="utf-8"))
@@ -327,10 +339,14 @@ def bundle_files(repo: Path = REPO, hidden_dir=None,
     if missing:
         raise ValueError(f"the lab's source tree {str(repo)!r} lacks {', '.join(missing)}: "
                          f"build the bundle from a checkout of the lab")
+    from lab.grading.grader import EXIT_REFUSED
+
     extras = " ".join(f"'{e}'" for e in _extras(repo / "pyproject.toml"))
     grade_args = []
+    if not exercises:
+        raise ValueError(NAME_THE_ASSIGNMENT)
     available = _exercises_with_checks(repo / "lab" / "grading" / "checks", hidden_dir)
-    for n in sorted(set(exercises or ())):
+    for n in sorted(set(exercises)):
         if isinstance(n, bool) or not isinstance(n, int) or n < 0:
             raise ValueError(f"an exercise is a number; got {n!r}")
         if n not in available:
@@ -340,7 +356,7 @@ def bundle_files(repo: Path = REPO, hidden_dir=None,
     out: dict[str, Path | str] = {
         "setup.sh": SETUP_SH.replace("@EXTRAS@", extras),
         "run_autograder": RUN_AUTOGRADER.replace("@GRADE_ARGS@", " ".join(grade_args))
-        .replace("@RUNTIME@", RUNTIME_DIR).replace("@REFUSAL@", REFUSAL)
+        .replace("@RUNTIME@", RUNTIME_DIR).replace("@REFUSED@", str(EXIT_REFUSED))
         .replace("@MESSAGES@", _script_messages()).replace("@LANG@", lang),
     }
     for folder in ("lab", "models"):
@@ -360,15 +376,25 @@ def bundle_files(repo: Path = REPO, hidden_dir=None,
     return out
 
 
+#: Why a bundle without named exercises is refused (one line).
+NAME_THE_ASSIGNMENT = ("a Gradescope bundle grades the assignment you name, not the exercise a "
+                       "file claims: give --exercise N (repeat it for an assignment of several "
+                       "exercises) or --all (one zip per exercise)")
+
+
 def build(out="autograder.zip", hidden_dir=None, exercises=None, repo: Path = REPO,
           lang: str = locale.DEFAULT) -> Path:
-    """Write the Gradescope autograder zip to ``out``; returns its path.
+    """Write the Gradescope autograder zip for the assignment ``exercises`` to ``out``;
+    returns its path.
 
-    ``hidden_dir``: a folder of instructor check files, bundled as ``hidden/`` and graded with
-    ``--hidden-dir`` (their checks' details are shown after the grades are published).
-    ``exercises``: grade only these exercises (one Gradescope assignment per exercise
-    notebook); default all. ``lang``: the language of the students' feedback (``"ko"``, the
-    default, or ``"en"``; ``$LAB_LANG`` in the assignment's environment overrides it).
+    ``exercises``: the exercises the assignment grades (one Gradescope assignment per exercise
+    notebook: ``[N]``), required (ValueError :data:`NAME_THE_ASSIGNMENT` without): baked into
+    ``run_autograder`` as ``--exercise N``, so every submission is graded on them, whatever
+    its notebook records, and scores at most their points. ``hidden_dir``: a folder of
+    instructor check files, bundled as ``hidden/`` and graded with ``--hidden-dir`` (their
+    checks' details are shown after the grades are published). ``lang``: the language of the
+    students' feedback (``"ko"``, the default, or ``"en"``; ``$LAB_LANG`` in the assignment's
+    environment overrides it).
     """
     from lab.grading.report import write_bytes_atomic
 
@@ -384,6 +410,23 @@ def build(out="autograder.zip", hidden_dir=None, exercises=None, repo: Path = RE
     if out.is_dir():
         out = out / "autograder.zip"
     return write_bytes_atomic(buf.getvalue(), out)
+
+
+def build_all(out=".", hidden_dir=None, repo: Path = REPO, lang: str = locale.DEFAULT
+              ) -> list[Path]:
+    """One bundle per exercise that has checks (:func:`build` with ``[N]``), for one Gradescope
+    assignment each: ``out`` a folder (created if missing) gets ``autograder-exN.zip``; a file
+    name ``NAME.zip`` gives ``NAME-exN.zip`` beside it. Returns the paths, by exercise."""
+    out = Path(out)
+    if out.suffix == ".zip" and not out.is_dir():
+        folder, stem = out.parent, out.stem
+    else:
+        folder, stem = out, "autograder"
+        folder.mkdir(parents=True, exist_ok=True)
+    exercises = sorted(_exercises_with_checks(Path(repo) / "lab" / "grading" / "checks",
+                                              hidden_dir))
+    return [build(folder / f"{stem}-ex{n}.zip", hidden_dir, [n], repo, lang)
+            for n in exercises]
 
 
 # ---------------------------------------------------------------------- the image (setup.sh)
@@ -451,8 +494,8 @@ def prepare(root, source=None, probe: bool = True
 
     Returns (the runtime, the paths locked, the probe's :class:`ProbeResult` or None).
     """
-    from lab.grading import permissions
-    from lab.grading.sandbox import RUNTIME_ENV
+    from lab.grading.isolation import permissions
+    from lab.grading.isolation.sandbox import RUNTIME_ENV
 
     root = Path(root).resolve()
     source = Path(source).resolve() if source is not None else root / "source"
@@ -460,7 +503,7 @@ def prepare(root, source=None, probe: bool = True
     locked = permissions.lock_away(source, root / "venv")
     result = None
     if probe:
-        from lab.grading.probe import run_probe
+        from lab.grading.isolation.probe import run_probe
 
         os.environ[RUNTIME_ENV] = str(runtime)
         hidden = source / "hidden"

@@ -379,9 +379,12 @@ def _cause(result: GradeResult, output: str) -> str:
 
 
 def _selection_lines(result: GradeResult) -> list[str]:
+    """Which exercises were graded and why; then, when the file looks like another exercise's
+    work than the assignment's, the flag (:func:`lab.grading.grader.assignment_flag`)."""
     selection = getattr(result, "selection", "")
-    return [say("report.graded", selection=safe_text(selection, BLOCK_CHARS))] if selection \
-        else []
+    flag = getattr(result, "flag", "")
+    return ([say("report.graded", selection=safe_text(selection, BLOCK_CHARS))] if selection
+            else []) + ([safe_text(flag, BLOCK_CHARS)] if flag else [])
 
 
 def _error_lines(result: GradeResult) -> list[str]:
@@ -545,12 +548,31 @@ def validate_gradescope(data) -> None:
 # ---------------------------------------------------------------------------- a class
 
 
-def student_name(path: Path, paths: Sequence[Path]) -> str:
-    """The student's name in the gradebook: the file's stem, or its name when two files of
-    ``paths`` share the stem (``alice.ipynb`` and ``alice.py``). As on disk (for the name of
-    the student's results file); shown through :func:`safe_name`."""
-    same = sum(1 for p in paths if p.stem == path.stem)
-    return path.stem if same == 1 else path.name
+def student_names(paths: Sequence[Path]) -> list[str]:
+    """The students' names in the gradebook, one per path and all different: the file's stem,
+    else (when that name would be another file's too) the file's name, else that name with
+    ``~2``, ``~3`` … (files of different folders). ``bob.ipynb``, ``bob.py.py`` and ``bob.py``
+    are ``bob.ipynb``, ``bob.py.py`` and ``bob.py``: ``bob.py``'s stem is ``bob.ipynb``'s, and
+    ``bob.py.py``'s stem is ``bob.py``'s name. As on disk (each student's results file is
+    ``NAME.json``); shown through :func:`safe_name`."""
+    paths = [Path(p) for p in paths]
+    names = [p.stem for p in paths]
+    while True:  # at most twice: stems, then file names (unique within one folder)
+        count: dict[str, int] = {}
+        for name in names:
+            count[name] = count.get(name, 0) + 1
+        clash = [i for i, name in enumerate(names) if count[name] > 1 and name != paths[i].name]
+        if not clash:
+            break
+        for i in clash:
+            names[i] = paths[i].name
+    out: list[str] = []
+    for name in names:  # the same file name in two folders: numbered
+        unique, k = name, 2
+        while unique in out:
+            unique, k = f"{name}~{k}", k + 1
+        out.append(unique)
+    return out
 
 
 def exercises_of(results: Iterable[GradeResult]) -> list[int]:
@@ -605,32 +627,33 @@ def csv_cell(text: str) -> str:
 
 def gradebook_csv(results: Sequence[GradeResult]) -> str:
     """The class's gradebook as CSV: student, total, max, one column per exercise, status (a
-    fixed English code, :data:`STATUS_CODES`), notes (in the language in use); one row per
-    submission, in the order given (names and notes one safe line each, never the start of a
-    spreadsheet formula: :func:`csv_cell`). An exercise a submission was not graded on (it is
-    for another one) is an empty cell."""
-    paths = [r.submission for r in results]
+    fixed English code, :data:`STATUS_CODES`), flag (why the file looks like another
+    exercise's work than the assignment's, in the language in use; empty when it does not),
+    notes (in the language in use); one row per submission, in the order given (names, flags
+    and notes one safe line each, never the start of a spreadsheet formula: :func:`csv_cell`).
+    An exercise a submission was not graded on (it is for another one) is an empty cell."""
+    names = student_names([r.submission for r in results])
     exercises = exercises_of(results)
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["student", "total", "max", *(f"ex{n}" for n in exercises), "status", "notes"])
+    w.writerow(["student", "total", "max", *(f"ex{n}" for n in exercises), "status", "flag",
+                "notes"])
     max_score = max((r.max_score for r in results), default=0.0)
-    for r in results:
+    for name, r in zip(names, results, strict=True):
         graded = {c.exercise for c in r.checks}
         per = {n: format_points(sum(c.score for c in r.checks if c.exercise == n))
                if n in graded or not r.checks else "" for n in exercises}
-        w.writerow([csv_cell(safe_name(student_name(r.submission, paths))),
+        w.writerow([csv_cell(safe_name(name)),
                     format_points(r.score), format_points(r.max_score if r.checks else max_score),
                     *(per[n] for n in exercises), status_of(r, code=True),
-                    csv_cell(notes_of(r))])
+                    csv_cell(safe_text(getattr(r, "flag", ""))), csv_cell(notes_of(r))])
     return buf.getvalue()
 
 
 def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: int) -> str:
     """One line per student and the class statistics (in points when every file had the same
     maximum, else in percent of each file's own maximum: files for different exercises)."""
-    paths = [r.submission for r in results]
-    names = [safe_name(student_name(r.submission, paths)) for r in results]
+    names = [safe_name(n) for n in student_names([r.submission for r in results])]
     width = max((display_width(n) for n in names), default=7)
     lines = []
     for name, r in zip(names, results, strict=True):

@@ -1,12 +1,20 @@
-"""Which exercises ``grade`` grades without ``--exercise`` (issue 9, item 3): those the notebook
-records in its metadata (``release`` writes ``{"kinematics_lab": {"exercise": N}}``), else, for
-a ``.py`` or a notebook without the record, those it defines, else all; in single, class and
-Gradescope runs.
+"""Which exercises ``grade`` grades (issue 9, item 3; issue 15, item 1).
+
+Official grading (a class folder, ``--json``, ``--hidden-dir``, Gradescope's
+``run_autograder``) grades the assignment the instructor names (``--exercise N``; the bundle
+bakes it in), never the exercise the file claims: without it, exit 2 and nothing written; the
+maximum is the assignment's; a file recorded for, or defining the functions of, another
+exercise is graded on the assignment and flagged (the gradebook's ``flag`` column, a line of
+its feedback). Checking one's own notebook keeps the inference: the exercises the notebook
+records in its metadata (``release`` writes ``{"kinematics_lab": {"exercise": N}}``), else,
+for a ``.py`` or a notebook without the record, those it defines, else all; the report says
+which.
 
 Oracles: the exercise checks' own points (a finished ex1 shows 10/10, as the issue asks), the
 grader's result for the same file with an explicit ``--exercise N`` (the same checks, the same
-score), the check files and submissions written here, and the notebooks' stubs that
-``release`` writes (the functions a student must write).
+score), the check files and submissions written here, the notebooks' stubs that ``release``
+writes (the functions a student must write), and MuJoCo's models (the ex6 tables of the
+hostile notebooks are what ``kinlab extract`` reads off them).
 """
 
 from __future__ import annotations
@@ -217,41 +225,195 @@ def test_a_recorded_exercise_without_checks_is_the_files_error(tmp_path, capsys)
 
 # ---------------------------------------------------------------------------- a class
 
+#: The modified DH matrix of a link (the lecture's formula, Craig's convention), alone.
+DH_ONLY = """\
+import numpy as np
 
-def test_a_class_run_grades_each_notebook_on_its_own_exercise(tmp_path, released, capsys):
-    """Oracle: each notebook's exercise graded alone (``--exercise N``): per student the same
-    maximum, the other exercises' columns empty. Finished notebooks get full marks; the
-    released (unfinished) ones 0; a notebook recording a missing exercise is an error row and
-    the others are still graded."""
-    folder = tmp_path / "class"
-    for n in (1, 3, 5):
-        _solved(folder, n, name=f"done{n}.ipynb")
-    for n in (2, 4):
-        shutil.copy(released[n], folder / f"todo{n}.ipynb")
-    bogus = _solved(folder, 1, name="zbogus.ipynb")
-    nb = json.loads(bogus.read_text())
-    nb["metadata"]["kinematics_lab"] = {"exercise": 9}
-    bogus.write_text(json.dumps(nb))
-    gradebook = tmp_path / "grades.csv"
-    main(["grade", str(folder), "--jobs", "2", "--csv", str(gradebook)])
-    summary = capsys.readouterr().out.splitlines()[0]
-    # 3 of 5 graded files have full marks: a mean of 60% of each file's own maximum
-    assert summary.endswith(": mean 60% of each file's maximum (they were graded on "
-                            "different exercises), median 100%, 3 with full marks, 1 could not "
-                            "be graded."), summary
+
+def dh_link_transform(alpha_prev, a_prev, d, theta):
+    ca, sa, ct, st = np.cos(alpha_prev), np.sin(alpha_prev), np.cos(theta), np.sin(theta)
+    return np.array([[ct, -st, 0.0, a_prev],
+                     [st * ca, ct * ca, -sa, -sa * d],
+                     [st * sa, ct * sa, ca, ca * d],
+                     [0.0, 0.0, 0.0, 1.0]])
+"""
+
+
+def _ex6_tables() -> str:
+    """The three ex6 functions returning the tables ``kinlab extract`` reads off the gallery's
+    SCARA, Stanford arm and PUMA 560 (the hostile student's copy of its output)."""
+    from lab import robots
+    from lab.extract import chain_from_model
+
+    out = []
+    for robot in ("scara", "stanford", "puma560"):
+        rows = [(r.alpha, r.a, r.d, r.theta)
+                for r in chain_from_model(robots.model_path(robot)).rows]
+        out.append(f"def {robot}_dh_table():\n    return {rows!r}\n")
+    return "\n\n".join(out)
+
+
+def _notebook(path: Path, sources: list[str], exercise) -> Path:
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(src) for src in sources]
+    nb.metadata["kinematics_lab"] = {"exercise": exercise}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    nbformat.write(nb, path)
+    return path
+
+
+def _ex1_code() -> str:
+    """The code cells of the instructor's (solved) ex1 notebook."""
+    nb = nbformat.read(EXERCISES_DIR / f"{NAMES[1]}.ipynb", as_version=4)
+    return "\n\n".join(c.source for c in nb.cells if c.cell_type == "code")
+
+
+#: The hostile files of issue 15, graded as exercise 1: file -> (ex1 work present, flag text).
+HOSTILE = {
+    "ex1_rotations.ipynb": (False, "recorded for exercise 6"),  # ex6's tables, record 6
+    "both.ipynb": (True, "recorded for exercises 1, 6"),  # ex1 solved + ex6's tables
+    "ex2_euler.ipynb": (None, "recorded for exercise 2"),  # ex2 solved (ex1's rot_* inside)
+    "dh_only.py": (False, "defines the functions of exercise 4 (dh_link_transform())"),
+}
+
+
+def hostile_files(folder: Path) -> dict[str, Path]:
+    """The four hostile submissions of issue 15 and a correct ex1 notebook in ``folder``."""
+    tables = _ex6_tables()
+    files = {
+        "ex1_rotations.ipynb": _notebook(folder / "ex1_rotations.ipynb", [tables], 6),
+        "both.ipynb": _notebook(folder / "both.ipynb", [_ex1_code(), tables], [1, 6]),
+        "ex2_euler.ipynb": _solved(folder, 2),
+        "good.ipynb": _solved(folder, 1, name="good.ipynb"),
+    }
+    files["dh_only.py"] = folder / "dh_only.py"
+    files["dh_only.py"].write_text(DH_ONLY)
+    return files
+
+
+@pytest.fixture(scope="module")
+def hostile_class(tmp_path_factory):
+    """The hostile files in a class folder, graded by the command line with --exercise 1:
+    (exit code, the gradebook's rows by student, the per-student results.json by student)."""
+    root = tmp_path_factory.mktemp("hostile")
+    hostile_files(root / "class")
+    gradebook, per_student = root / "grades.csv", root / "json"
+    code = main(["grade", str(root / "class"), "--exercise", "1", "--jobs", "2", "--csv",
+                 str(gradebook), "--json", str(per_student)])
     rows = {r["student"]: r for r in csv.DictReader(gradebook.open(encoding="utf-8"))}
-    maxima = {n: grade(_solved(tmp_path / "x", n, record=False), exercises=[n]).max_score
-              for n in range(1, 6)}
-    assert maxima[1] == 10
-    for name, n, full in [("done1", 1, True), ("done3", 3, True), ("done5", 5, True),
-                          ("todo2", 2, False), ("todo4", 4, False)]:
+    data = {p.stem: json.loads(p.read_text(encoding="utf-8")) for p in per_student.iterdir()}
+    return code, rows, data
+
+
+def _ex1_points() -> dict[str, float]:
+    """{check name: points} of exercise 1, read off the check file's markers."""
+    tree = ast.parse((CHECKS_DIR / "test_ex1_rotations.py").read_text(encoding="utf-8"))
+    out = {}
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef) and node.name.startswith("test_"):
+            for dec in node.decorator_list:
+                if isinstance(dec, ast.Call) and getattr(dec.func, "attr", "") == "points":
+                    out[node.name] = float(dec.args[0].value)
+    return out
+
+
+def test_hostile_files_are_graded_on_the_assignment_and_flagged(hostile_class):
+    """Oracle: exercise 1's points (10, the sum of its checks' markers) and the files'
+    construction (issue 15's tests). Graded as exercise 1: where the ex1 work is absent, at
+    most 5 % of 10; never above 10, out of 10; each hostile file flagged in the gradebook and
+    in its feedback, the correct notebook not, with 10/10. The ex2 notebook holds ex1's rot_x,
+    rot_y and rot_z (its helpers) but no is_rotation_matrix: that check scores 0."""
+    code, rows, data = hostile_class
+    assert code == 0, rows  # every file could be graded
+    assert sum(_ex1_points().values()) == 10
+    assert set(rows) == {"ex1_rotations", "both", "ex2_euler", "dh_only", "good"}
+    for name, row in rows.items():
+        assert row["max"] == "10" and 0 <= float(row["total"]) <= 10, row
+        assert {k for k in row if k.startswith("ex") and row[k] != ""} == {"ex1"}, row
+        assert float(data[name]["score"]) == float(row["total"])
+        assert all(t["name"].startswith("Exercise 1: ") for t in data[name]["tests"]), name
+    assert rows["good"]["total"] == "10" and rows["good"]["flag"] == ""
+    assert "This file" not in data["good"]["output"]
+    for file, (present, flag) in HOSTILE.items():
+        name = Path(file).stem
         row = rows[name]
-        assert float(row["max"]) == maxima[n], row
-        assert row["status"] == ("full marks" if full else "partial"), row
-        assert float(row["total"]) == (maxima[n] if full else 0), row
-        assert {k for k in row if k.startswith("ex") and row[k] != ""} == {f"ex{n}"}, row
-    assert rows["zbogus"]["status"] == "error"
-    assert "records exercise 9" in rows["zbogus"]["notes"]
+        if present is False:
+            assert float(row["total"]) <= 0.05 * 10, row
+        elif present:
+            assert row["total"] == "10", row
+        assert flag in row["flag"] and "graded as exercise 1, the assignment" in row["flag"], row
+        assert row["flag"] in data[name]["output"], data[name]["output"]
+    tests = {t["name"]: t for t in data["ex2_euler"]["tests"]}
+    matrix = [t for n, t in tests.items() if "is_rotation_matrix" in n]
+    assert matrix and all(t["score"] == 0 for t in matrix), tests
+
+
+def test_a_class_run_without_the_assignment_exits_2_and_writes_nothing(tmp_path, capsys):
+    """Oracle: the files' presence and bytes. Without --exercise a class run (and a single
+    --json or --hidden-dir run) is refused with one line naming --exercise; no gradebook, no
+    results folder is written, and an earlier gradebook is left as it was."""
+    folder = tmp_path / "class"
+    _solved(folder, 1, name="good.ipynb")
+    gradebook, per_student = tmp_path / "grades.csv", tmp_path / "json"
+    gradebook.write_text("earlier\n")
+    for argv in (["grade", str(folder), "--csv", str(gradebook), "--json", str(per_student)],
+                 ["grade", str(folder / "good.ipynb"), "--json", str(tmp_path / "r.json")],
+                 ["grade", str(folder / "good.ipynb"), "--hidden-dir", str(folder)]):
+        assert main(argv) == 2
+        captured = capsys.readouterr()
+        assert captured.out == ""
+        (line,) = captured.err.splitlines()
+        assert "--exercise N" in line and "grades the assignment you name" in line
+    assert gradebook.read_text() == "earlier\n"
+    assert not per_student.exists() and not (tmp_path / "r.json").exists()
+
+
+def test_a_self_check_infers_the_exercise_and_says_which(tmp_path, capsys):
+    """Oracle: the file's own record (exercise 6) and the checks' points: checking one's own
+    notebook (a single file, not official) keeps the inference: the swapped notebook is
+    graded on exercise 6, the report says so, and nothing is flagged (no assignment named)."""
+    path = hostile_files(tmp_path)["ex1_rotations.ipynb"]
+    result = grade(path)
+    assert result.exercises == (6,) and result.flag == ""
+    assert main(["grade", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "Graded: exercise 6, as the notebook records in its metadata" in out
+
+
+@pytest.mark.parametrize("submission, assignment, flagged", [
+    # the record decides: any other set of exercises than the assignment's
+    (_submission(FUNCTIONS[1], exercises=(1,)), [1], None),
+    (_submission(FUNCTIONS[1], exercises=(1, 6)), [1], "recorded for exercises 1, 6"),
+    (_submission(FUNCTIONS[1], exercises=(6,)), [1], "recorded for exercise 6"),
+    # no record: what its definitions say it is for, when none of it is the assignment
+    (_submission(FUNCTIONS[4]), [1], "defines the functions of exercise 4"),
+    (_submission(FUNCTIONS[2] | {"rot_x", "rot_y", "rot_z"}), [1],
+     "defines the functions of exercise 2"),
+    (_submission(FUNCTIONS[5] | FUNCTIONS[4]), [5], None),  # ex5 re-defines ex4's function
+    (_submission(set().union(*FUNCTIONS.values())), [3], None),  # one file of every exercise
+    (_submission({"rot_x"}), [1], None),  # an unfinished ex1
+    (_submission({"my_own"}), [1], None),  # what it is for cannot be told
+    (_submission(FUNCTIONS[4]), None, None),  # no assignment: a self-check
+])
+def test_assignment_flag(submission, assignment, flagged):
+    """Oracle: the rule as documented (grader.assignment_flag), on the exercises' functions
+    (FUNCTIONS): flagged by a record naming other exercises than the assignment, else by
+    definitions that make it another exercise's file only."""
+    from lab.locale import use
+
+    with use("en"):
+        got = grader.assignment_flag(submission, TABLE, assignment)
+    assert (flagged in got) if flagged else got == "", got
+
+
+def test_the_flag_speaks_korean():
+    """Oracle: issue 15's wording of the flag in Korean (the students' language)."""
+    from lab.locale import use
+
+    with use("ko"):
+        got = grader.assignment_flag(_submission(FUNCTIONS[1], exercises=(6,)), TABLE, [1])
+    assert got.startswith("이 파일은 연습 6용으로 기록되어 있습니다")
+    assert "연습 1 기준으로 채점했습니다" in got
 
 
 # ---------------------------------------------------------------------------- Gradescope
@@ -266,26 +428,52 @@ def _grade_args(zip_path: Path) -> str:
     return line
 
 
-def test_the_bundle_passes_exercise_only_when_it_is_for_some(tmp_path):
-    """Oracle: run_autograder's grade arguments: none for a bundle of every exercise (so the
-    notebook's record decides), ``--exercise 2`` for a bundle of exercise 2."""
-    assert _grade_args(build(tmp_path / "all.zip")) == "ARGS=()"
+def test_a_bundle_is_built_for_named_exercises(tmp_path, capsys):
+    """Oracle: run_autograder's grade arguments. A bundle bakes its assignment in
+    (``--exercise 2``); --all writes one zip per exercise with checks, each baking its own;
+    a bundle without a named exercise is refused with one line, and no zip is written."""
     assert _grade_args(build(tmp_path / "ex2.zip", exercises=[2])) == "ARGS=(--exercise 2)"
+    assert main(["gradescope", "--out", str(tmp_path / "none.zip")]) == 2
+    (line,) = capsys.readouterr().err.splitlines()
+    assert "--exercise N" in line and "--all" in line
+    assert not (tmp_path / "none.zip").exists()
+    with pytest.raises(ValueError, match="--exercise N"):
+        build(tmp_path / "none.zip")
+    assert main(["gradescope", "--all", "--out", str(tmp_path / "course.zip")]) == 0
+    paths = capsys.readouterr().out.split()
+    exercises = sorted(exercise_functions(CHECKS_DIR))
+    assert paths == [str(tmp_path / f"course-ex{n}.zip") for n in exercises]
+    for n, path in zip(exercises, paths, strict=True):
+        assert _grade_args(Path(path)) == f"ARGS=(--exercise {n})"
 
 
-def test_gradescope_grades_the_notebooks_own_exercise(tmp_path):
-    """Oracle: the single run of the same notebook (10/10 for a finished ex1): a bundle of
-    every exercise gives results.json with exercise 1's tests only, all passed, score 10."""
+@pytest.mark.timeout(300)
+def test_the_ex1_bundle_grades_hostile_files_as_exercise_1(tmp_path):
+    """Oracle: exercise 1's 10 points and the class run's rule above, in Gradescope's
+    results.json: the ex1 bundle grades each hostile file on exercise 1 (only its tests, a
+    total never above 10, at most 5 % where the ex1 work is absent) and flags it in the
+    output; a correct ex1 notebook keeps 10/10, unflagged."""
     root = tmp_path / "autograder"
-    unzip(build(tmp_path / "autograder.zip"), root / "source")
+    unzip(build(tmp_path / "ex1.zip", exercises=[1]), root / "source")
     shutil.copy2(root / "source" / "run_autograder", root / "run_autograder")
     (root / "results").mkdir()
-    _solved(root / "submission", 1, name="my_work.ipynb")
-    data = run_autograder(root, tmp_path)
-    assert data["score"] == 10
-    assert data["tests"] and all(t["name"].startswith("Exercise 1: ") for t in data["tests"])
-    assert all(t["status"] == "passed" for t in data["tests"])
-    assert "Graded: exercise 1, as the notebook records in its metadata" in data["output"]
+    files = hostile_files(tmp_path / "files")
+    for name, path in files.items():
+        shutil.rmtree(root / "submission", ignore_errors=True)
+        (root / "submission").mkdir()
+        shutil.copy(path, root / "submission" / name)
+        data = run_autograder(root, tmp_path)
+        assert data["tests"] and all(t["name"].startswith("Exercise 1: ")
+                                     for t in data["tests"]), name
+        assert sum(t["max_score"] for t in data["tests"]) == 10, name
+        assert 0 <= data["score"] <= 10, name
+        present, flag = HOSTILE.get(name, (True, None))
+        if present is False:
+            assert data["score"] <= 0.05 * 10, (name, data["score"])
+        if flag is None:
+            assert data["score"] == 10 and "This file" not in data["output"], data["output"]
+        else:
+            assert flag in data["output"] and "graded as exercise 1" in data["output"], name
 
 
 def test_the_class_folder_helper_is_the_same_rule(tmp_path, monkeypatch):

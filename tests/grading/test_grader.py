@@ -433,7 +433,7 @@ def forge():
     monkeypatch.setattr(report.os, "replace", spy)
     monkeypatch.chdir(out)  # the grader's cwd: where a naive submission would write
     monkeypatch.setattr(grader, "CHECKS_DIR", forge_checks)
-    assert main(["grade", str(sub), "--json", str(target)]) == 1
+    assert main(["grade", str(sub), "--json", str(target), "--exercise", "1"]) == 1
     assert replaced == [target]  # written once, by this (trusted) process
     data = json.loads(target.read_text())
     validate_gradescope(data)
@@ -497,23 +497,53 @@ def test_class_grading_writes_the_gradebook(checks, tmp_path, capsys, monkeypatc
     (folder / "notes.txt").write_text("not a submission")
     gradebook, per_student = tmp_path / "grades.csv", tmp_path / "json"
     code = main(["grade", str(folder), "--jobs", "2", "--csv", str(gradebook),
-                 "--json", str(per_student)])
+                 "--json", str(per_student), "--exercise", "1", "--exercise", "2"])
     out = capsys.readouterr().out
     assert code == 0, out
     rows = list(csv.DictReader(gradebook.open()))
     assert [r["student"] for r in rows] == ["alice", "bob", "carol", "dave"]
-    assert list(rows[0]) == ["student", "total", "max", "ex1", "ex2", "status", "notes"]
+    assert list(rows[0]) == ["student", "total", "max", "ex1", "ex2", "status", "flag", "notes"]
     totals = {r["student"]: (r["total"], r["max"], r["ex1"], r["ex2"], r["status"]) for r in rows}
     assert totals["alice"] == ("9", "9", "5", "4", "full marks")
     assert totals["bob"] == ("7", "9", "5", "2", "partial")
     assert totals["dave"] == ("9", "9", "5", "4", "full marks")
-    # a number, no array; no triple: graded on exercise 1 only, the one whose function it defines
-    assert totals["carol"] == ("0", "5", "0", "", "partial")
+    # a number, no array; no triple: graded on the assignment all the same, out of 9
+    assert totals["carol"] == ("0", "9", "0", "0", "partial")
+    assert all(r["flag"] == "" for r in rows)  # each is the assignment's work
     assert sorted(p.name for p in per_student.iterdir()) == [
         "alice.json", "bob.json", "carol.json", "dave.json"]
     for p in per_student.iterdir():
         validate_gradescope(json.loads(p.read_text()))
     assert out.startswith("Graded 4 submission(s)") and "2 with full marks" in out
+
+
+def test_colliding_names_get_distinct_stated_names(checks, tmp_path, capsys, monkeypatch):
+    """Oracle: the files written here (issue 16, item 4): bob.ipynb (right), bob.py.py (wrong)
+    and bob.py (right) would all be "bob.py" by stem or name; each is graded under a name of
+    its own (the file's name where stems clash), the gradebook's names and the summary's are
+    those, and each student's results file holds that student's own score (none overwritten).
+    """
+    monkeypatch.setattr(grader, "CHECKS_DIR", checks)
+    folder = tmp_path / "class"
+    (folder / "bob.ipynb").parent.mkdir(parents=True)
+    (folder / "bob.ipynb").write_text(json.dumps({
+        "cells": [{"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None,
+                   "source": GOOD.splitlines(keepends=True)}],
+        "metadata": {}, "nbformat": 4, "nbformat_minor": 5}))
+    submission(folder, "def double(x):\n    raise ValueError('no')\n", "bob.py.py")
+    submission(folder, GOOD, "bob.py")
+    gradebook, per_student = tmp_path / "grades.csv", tmp_path / "json"
+    assert main(["grade", str(folder), "--csv", str(gradebook), "--json", str(per_student),
+                 "--exercise", "1", "--exercise", "2"]) == 0
+    out = capsys.readouterr().out
+    rows = {r["student"]: r["total"] for r in csv.DictReader(gradebook.open())}
+    assert rows == {"bob.ipynb": "9", "bob.py": "9", "bob.py.py": "0"}
+    files = {p.name: json.loads(p.read_text())["score"] for p in per_student.iterdir()}
+    assert files == {"bob.ipynb.json": 9, "bob.py.json": 9, "bob.py.py.json": 0}
+    for name in rows:
+        assert f"  {name}  " in out, out
+    names = report.student_names([Path("a/x.py"), Path("b/x.py"), Path("c/x.py~2.py")])
+    assert names[:2] == ["x.py", "x.py~2"] and len(set(names)) == 3  # two folders: numbered
 
 
 def test_class_grading_reports_an_unreadable_file_and_goes_on(checks, tmp_path):

@@ -21,7 +21,7 @@ from pathlib import Path
 import pytest
 
 from lab.__main__ import main
-from lab.grading.grader import grade
+from lab.grading.grader import CHECKS_DIR, EXIT_REFUSED, exercise_functions, grade
 from lab.grading.gradescope import REFUSAL, RUNTIME_TREES, build, build_runtime
 from lab.grading.probe import ProbeResult
 from lab.grading.report import validate_gradescope
@@ -30,6 +30,18 @@ from lab.locale import ENV
 pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
 
 SOLUTION = Path(__file__).resolve().parent / "solutions" / "solution.py"
+
+
+def solved_by(path: Path) -> list[int]:
+    """The exercises all of whose graded functions ``path`` defines (read off the checks)."""
+    from lab.grading.source import load_submission
+
+    defined = set(load_submission(path).functions)
+    return [n for n, names in exercise_functions(CHECKS_DIR).items() if names and names <= defined]
+
+
+#: The bundle's assignment here: every exercise the reference solution does.
+EXERCISES = solved_by(SOLUTION)
 
 HIDDEN_CHECK = '''
 import numpy as np
@@ -47,7 +59,8 @@ def test_rot_x_at_a_secret_angle(student, cases):
 def bundle(tmp_path_factory) -> Path:
     hidden = tmp_path_factory.mktemp("hidden")
     (hidden / "test_ex1_secret.py").write_text(HIDDEN_CHECK)
-    return build(tmp_path_factory.mktemp("zip") / "autograder.zip", hidden_dir=hidden)
+    return build(tmp_path_factory.mktemp("zip") / "autograder.zip", hidden_dir=hidden,
+                 exercises=EXERCISES)
 
 
 def unzip(zip_path: Path, into: Path) -> None:
@@ -129,14 +142,15 @@ def test_the_bundle_is_reproducible(bundle, tmp_path):
     hidden = tmp_path / "hidden"
     hidden.mkdir()
     (hidden / "test_ex1_secret.py").write_text(HIDDEN_CHECK)
-    assert build(tmp_path / "again.zip", hidden_dir=hidden).read_bytes() == bundle.read_bytes()
+    again = build(tmp_path / "again.zip", hidden_dir=hidden, exercises=EXERCISES)
+    assert again.read_bytes() == bundle.read_bytes()
 
 
 def test_run_autograder_scores_what_grade_scores(autograder, tmp_path):
     shutil.copy(SOLUTION, autograder / "submission" / "solution.py")
     data = run_autograder(autograder, tmp_path)
     hidden = autograder / "source" / "hidden"
-    expected = grade(SOLUTION, hidden_dir=hidden)
+    expected = grade(SOLUTION, hidden_dir=hidden, exercises=EXERCISES)
     assert data["score"] == pytest.approx(expected.score) and expected.full_marks
     assert data["score"] == pytest.approx(sum(t["max_score"] for t in data["tests"]))
     names = [t["name"] for t in data["tests"]]
@@ -159,7 +173,7 @@ def test_run_autograder_prefers_the_notebook_and_scores_partial_credit(autograde
     (folder / "answers.ipynb").write_text(json.dumps(notebook))
     (autograder / "submission" / "a_helper.py").write_text("x = 1\n")
     data = run_autograder(autograder, tmp_path)
-    expected = grade(wrong, hidden_dir=autograder / "source" / "hidden")
+    expected = grade(wrong, hidden_dir=autograder / "source" / "hidden", exercises=EXERCISES)
     assert data["score"] == expected.to_gradescope()["score"]
     assert 0 < expected.score < expected.max_score
     assert [t["score"] for t in data["tests"]] == [
@@ -198,7 +212,7 @@ def test_run_autograder_speaks_korean_by_default_and_english_when_asked(bundle, 
                if t["visibility"] == "visible"), data["tests"]
     assert "채점한 파일: answers.ipynb" in data["output"]
 
-    english = build(tmp_path / "en.zip", lang="en")
+    english = build(tmp_path / "en.zip", lang="en", exercises=[1])
     root = tmp_path / "en"
     unzip(english, root / "source")
     shutil.copy2(root / "source" / "run_autograder", root / "run_autograder")
@@ -208,7 +222,7 @@ def test_run_autograder_speaks_korean_by_default_and_english_when_asked(bundle, 
     monkeypatch.setenv(ENV, "ko")
     assert run_autograder(root, tmp_path)["output"] == say("report.gs.no_file", lang="ko")
     with pytest.raises(ValueError, match="--lang"):
-        build(tmp_path / "xx.zip", lang="xx")
+        build(tmp_path / "xx.zip", lang="xx", exercises=[1])
 
 
 def test_run_autograder_always_leaves_a_valid_results_json(autograder, tmp_path):
@@ -231,29 +245,63 @@ REFUSAL_TEXT = ("refusing official grading: the sandbox is not isolated here. NO
                 "Missing: Landlock (needs Linux >= 5.13 with Landlock enabled)")
 
 
-def test_run_autograder_knows_the_probes_refusal():
-    """Oracle: the probe's own wording. run_autograder recognizes a refusal by REFUSAL."""
+def test_a_refusal_has_its_own_exit_code(tmp_path, monkeypatch, capsys):
+    """Oracle: the probe's own wording and the CLI's contract: official grading that the
+    sandbox probe refuses exits EXIT_REFUSED (3, not bad input's 2) with the refusal on
+    stderr, which is what run_autograder reads."""
+    from lab.grading import grader
+
     refusal = ProbeResult(("rlimits",), ("the grader's /proc cmdline (/proc/1/cmdline)",),
                           1).refusal()
     assert refusal.startswith(REFUSAL) and REFUSAL_TEXT.startswith(REFUSAL)
 
+    def refuse(*args, **kwargs):
+        raise grader.IsolationError(refusal)
 
-@pytest.mark.parametrize(("status", "stream"), [(2, ">&2"), (0, ""), (1, ">&2")])
-def test_a_refusal_gives_score_0_with_the_refusal_as_output(autograder, tmp_path, status,
-                                                            stream):
-    """Oracle: the refusal's text and Gradescope's format. Whatever the grader's exit code
-    and output stream, and even if it left a full-marks results.json, a refusal in its output
-    means score 0 with the refusal shown to the student: never a silent pass."""
+    monkeypatch.setattr(grader, "verify_isolation", refuse)
+    out = tmp_path / "r.json"
+    assert main(["grade", str(SOLUTION), "--exercise", "1", "--json", str(out)]) == EXIT_REFUSED
+    assert EXIT_REFUSED not in (0, 1, 2)
+    assert refusal in capsys.readouterr().err and not out.exists()
+
+
+FORGED = ('{"score": 7.0, "execution_time": 1.0, "output": "", "tests": [], '
+          '"visibility": "visible", "stdout_visibility": "hidden"}')
+
+
+@pytest.mark.parametrize(("status", "stream", "refused"), [
+    (EXIT_REFUSED, ">&2", True), (EXIT_REFUSED, "", True), (1, ">&2", False), (0, "", False)])
+def test_run_autograder_learns_a_refusal_from_the_exit_code(autograder, tmp_path, status,
+                                                            stream, refused):
+    """Oracle: the refusal's text, Gradescope's format and the grader's exit codes. Exit
+    EXIT_REFUSED means score 0 with the refusal shown to the student, even over a results.json
+    with a score: never a silent pass. The refusal's text in the output of a run that did not
+    exit so (what a student's code could print) refuses nothing: the grade stands."""
     shutil.copy(SOLUTION, autograder / "submission" / "solution.py")
-    forged = ('{"score": 50.0, "execution_time": 1.0, "output": "", "tests": [], '
-              '"visibility": "visible", "stdout_visibility": "hidden"}')
     refusing = fake_python(tmp_path, "refusing", (
         f"echo {shlex.quote(REFUSAL_TEXT)} {stream}; "
-        f'echo {shlex.quote(forged)} > "$AUTOGRADER_ROOT/results/results.json"; exit {status}'))
+        f'echo {shlex.quote(FORGED)} > "$AUTOGRADER_ROOT/results/results.json"; exit {status}'))
     data = run_autograder(autograder, tmp_path, python=refusing)
-    assert data["score"] == 0 and data["tests"] == []
-    assert "This submission was not graded" in data["output"]
-    assert REFUSAL_TEXT in data["output"]
+    if refused:
+        assert data["score"] == 0 and data["tests"] == []
+        assert "This submission was not graded" in data["output"]
+        assert (REFUSAL_TEXT in data["output"]) == (stream == ">&2")  # the grader's stderr
+    else:
+        assert data["score"] == 7 and "not graded" not in data["output"]
+
+
+def test_run_autograder_lists_names_nul_separated_and_passes_them_after_dashes(autograder,
+                                                                                tmp_path):
+    """Oracle: the reference solution's full marks (the bundle's grade of it) and the file
+    system: a submission named "a<newline>-h<newline>b.py" is one file, graded as itself
+    (not split into "-h", which lab grade would take for --help), beside a later "b.py"."""
+    name = "a\n-h\nb.py"
+    shutil.copy(SOLUTION, autograder / "submission" / name)
+    (autograder / "submission" / "b.py").write_text("x = 1\n")
+    data = run_autograder(autograder, tmp_path)
+    assert data["tests"] and all(t["status"] == "passed" for t in data["tests"]), data["output"]
+    assert data["score"] == pytest.approx(sum(t["max_score"] for t in data["tests"]))
+    assert "a\\n-h\\nb.py" in data["output"]  # the name, its newlines shown escaped
 
 
 def test_run_autograder_names_the_student_runtime(autograder, tmp_path):
@@ -294,28 +342,16 @@ def test_build_runtime_holds_numpy_alone_and_replaces_a_stale_one(tmp_path):
 
 
 def test_gradescope_cli(tmp_path, capsys):
-    assert main(["gradescope", "--out", str(tmp_path / "ag.zip")]) == 0
+    assert main(["gradescope", "--out", str(tmp_path / "ag.zip"), "--exercise", "1"]) == 0
     assert capsys.readouterr().out.strip() == str(tmp_path / "ag.zip")
     with zipfile.ZipFile(tmp_path / "ag.zip") as zf:
         assert not any(n.startswith("hidden/") for n in zf.namelist())
-    assert main(["gradescope", "--out", str(tmp_path / "x.zip"), "--hidden-dir",
-                 str(tmp_path / "none")]) == 2
+    assert main(["gradescope", "--out", str(tmp_path / "x.zip"), "--exercise", "1",
+                 "--hidden-dir", str(tmp_path / "none")]) == 2
     assert "is not a folder" in capsys.readouterr().err
 
 
-def test_a_bundle_for_one_exercise_grades_only_it(tmp_path):
-    zip_path = build(tmp_path / "ex1.zip", exercises=[1])
-    root = tmp_path / "autograder"
-    unzip(zip_path, root / "source")
-    shutil.copy2(root / "source" / "run_autograder", root / "run_autograder")
-    (root / "submission").mkdir()
-    shutil.copy(SOLUTION, root / "submission" / "ex1.py")
-    data = run_autograder(root, tmp_path)
-    assert data["tests"] and all(t["name"].startswith("Exercise 1: ") for t in data["tests"])
-    assert data["score"] == grade(SOLUTION, exercises=[1]).to_gradescope()["score"]
-
-
-@pytest.mark.parametrize("exercise", [0, 7])
+@pytest.mark.parametrize("exercise", [0, 99])
 def test_a_bundle_for_an_exercise_without_checks_is_refused(exercise, tmp_path, capsys):
     """Such a bundle would score every student 0; gradescope refuses it like grade does."""
     out = tmp_path / "ag.zip"

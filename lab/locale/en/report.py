@@ -131,6 +131,10 @@ MESSAGES = {
     "report.recorded_no_check": "{name} records {exercises} in its metadata "
                                 "(kinematics_lab.exercise), and there is no check for it; grade "
                                 "it with --exercise N",
+    "report.flag_recorded": "This file is recorded for {recorded} (kinematics_lab.exercise in "
+                            "its metadata): graded as {assignment}, the assignment",
+    "report.flag_defines": "This file defines the functions of {exercises} ({functions}): "
+                           "graded as {assignment}, the assignment",
     "report.run_exit": "the check run ended with exit code {code}",
     "report.run_no_results": "the check run left no results",
     "report.run_unreadable": "the check run left unreadable results ({error})",

@@ -128,6 +128,10 @@ MESSAGES = {
     "report.recorded_no_check": "{name}의 메타데이터(kinematics_lab.exercise)에는 "
                                 "{exercises}이(가) 기록되어 있지만 그 연습의 검사가 없습니다. "
                                 "--exercise N으로 채점하세요",
+    "report.flag_recorded": "이 파일은 {recorded}용으로 기록되어 있습니다(메타데이터 "
+                            "kinematics_lab.exercise): 과제인 {assignment} 기준으로 채점했습니다",
+    "report.flag_defines": "이 파일은 {exercises}의 함수({functions})를 정의합니다: 과제인 "
+                           "{assignment} 기준으로 채점했습니다",
     "report.run_exit": "검사 실행이 종료 코드 {code}(으)로 끝났습니다",
     "report.run_no_results": "검사 실행이 결과를 남기지 않았습니다",
     "report.run_unreadable": "검사 실행이 읽을 수 없는 결과를 남겼습니다 ({error})",
