@@ -126,6 +126,14 @@ def _cmd_extract(args) -> int:
     return 0 if ok else 1
 
 
+def _cmd_ik(args) -> int:
+    from lab.ik_check import check_rrr_ik
+
+    report = check_rrr_ik(args.p)  # --robot has one choice so far: the lecture's RRR
+    print(report.format())
+    return 0 if report.ok else 1
+
+
 def _cmd_plots(args) -> int:
     from lab.plots import save_all
 
@@ -370,6 +378,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--body", metavar="NAME", help="the end frame: a body")
     p.add_argument("--seed", type=_seed, default=0, metavar="S", help="seed for the check's q")
     p.set_defaults(func=_cmd_extract)
+
+    p = sub.add_parser(
+        "ik",
+        help="every inverse-kinematics solution of the RRR for a tool point, checked in MuJoCo",
+        description="Solve the lecture's RRR for its tool point P at p in closed form (lab.ik: "
+        "shoulder front/back × elbow up/down; on the workspace boundary and on the z_0 axis "
+        "the degenerate case is named), place each solution in models/rrr.xml and print "
+        "MuJoCo's site P and its distance to p. Exit 0 if every solution reaches p within "
+        "1e-10 m, 1 if one does not or p is out of reach, 2 on bad input.",
+    )
+    p.add_argument("--robot", choices=["rrr"], default="rrr",
+                   help="the robot: rrr, the lecture's (the only one with a closed form here)")
+    p.add_argument("--p", type=float, nargs=3, required=True, metavar=("X", "Y", "Z"),
+                   help="the tool point P in B_0, metres")
+    p.set_defaults(func=_cmd_ik)
 
     p = sub.add_parser(
         "plots",
