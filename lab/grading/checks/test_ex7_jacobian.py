@@ -21,77 +21,24 @@ degrees, …; :mod:`lab.grading.diagnose_motion`).
 from __future__ import annotations
 
 import math
-from functools import cache
 
 import numpy as np
 import pytest
 
-from lab.dh import Chain, DHRow
-from lab.grading.checks.answers import check_value, rng, rrr_sim
-from lab.mjcf import mjcf_from_chain
+from lab.grading.checks.answers import check_value, rng
+from lab.grading.checks.answers_motion import (
+    random_q,
+    random_tables,
+    rrr_jacobian_key,
+    rrr_table,
+    table_jacobian_key,
+)
 from lab.robots import RRR_L, RRR_L3, RRR_Q
-from lab.sim import Sim
 
 pytestmark = pytest.mark.exercise(7)
 
 H = math.pi / 2
 SPECIAL_Q = [(0.0, 0.0, 0.0), (H, 0.0, 0.0), (0.0, H, 0.0), (0.0, 0.0, H), (-H, -H, -H), RRR_Q]
-#: Prismatic joints move within ±this (m), so that no link passes through another's frame.
-SLIDE = 0.3
-
-
-def _in_base(sim: Sim, jac: np.ndarray) -> np.ndarray:
-    """A world-frame Jacobian block (3, n) expressed in B_0 (site B0, at the current q)."""
-    A_W0 = sim.site_poses(["B0"])[0, :3, :3]
-    return A_W0.T @ jac
-
-
-def rrr_jacobian_key(q, l: float = RRR_L, l3: float = RRR_L3) -> np.ndarray:
-    """MuJoCo's jacp of the RRR's site P at q, in B_0: (3, 3)."""
-    sim = rrr_sim(l, l3)
-    jacp, _ = sim.site_jacobian("P", q=np.asarray(q, dtype=float))
-    return _in_base(sim, jacp)
-
-
-def chain_from_rows(rows) -> Chain:
-    """The modified DH chain of a table (n, 5): (α_{i-1}, a_{i-1}, d_i, θ_i offset, σ_i)."""
-    return Chain([DHRow(alpha=float(al), a=float(a), d=float(d), theta=float(th),
-                        joint="prismatic" if sigma else "revolute",
-                        qlim=(-SLIDE, SLIDE) if sigma else None)
-                  for al, a, d, th, sigma in np.asarray(rows, dtype=float)])
-
-
-@cache
-def _table_sim(rows: tuple) -> Sim:
-    return Sim(mjcf_from_chain(chain_from_rows(np.array(rows)), name="dh_table"))
-
-
-def table_jacobian_key(rows, q) -> np.ndarray:
-    """MuJoCo's [jacp; jacr] of site B<n> of the table's model at q, in B_0: (6, n)."""
-    rows = np.asarray(rows, dtype=float)
-    sim = _table_sim(tuple(map(tuple, rows)))
-    jacp, jacr = sim.site_jacobian(f"B{len(rows)}", q=np.asarray(q, dtype=float))
-    return np.vstack([_in_base(sim, jacp), _in_base(sim, jacr)])
-
-
-def random_tables(name: str, sizes, prismatic: float = 0.3) -> list[np.ndarray]:
-    """Random tables (n, 5), one per size: angles in [−π, π], lengths in [−0.5, 0.5] m, each
-    row prismatic with probability ``prismatic``."""
-    g = rng(name)
-    tables = []
-    for n in sizes:
-        rows = np.column_stack([g.uniform(-math.pi, math.pi, n), g.uniform(-0.5, 0.5, n),
-                                g.uniform(-0.5, 0.5, n), g.uniform(-math.pi, math.pi, n),
-                                (g.random(n) < prismatic).astype(float)])
-        tables.append(rows)
-    return tables
-
-
-def random_q(g: np.random.Generator, rows, bound: float = math.pi) -> np.ndarray:
-    """A configuration of the table: angles in ±bound, slides in ±SLIDE."""
-    sigma = np.asarray(rows)[:, 4].astype(bool)
-    return np.where(sigma, g.uniform(-SLIDE, SLIDE, len(sigma)),
-                    g.uniform(-bound, bound, len(sigma)))
 
 
 def _check_rrr(student, cases, q, l: float, l3: float) -> None:
@@ -111,11 +58,6 @@ def _check_tables(student, cases, tables, name: str, per_table: int = 2,
             check_value(cases, "geometric_jacobian_from_table", args,
                         student.call("geometric_jacobian_from_table", *args),
                         table_jacobian_key(rows, q))
-
-
-def rrr_table(l: float = RRR_L) -> np.ndarray:
-    """The lecture's RRR table (exercise 5) with σ = 0 on every row."""
-    return np.array([[0.0, 0.0, 0.0, 0.0, 0.0], [-H, 0.0, 0.0, 0.0, 0.0], [0.0, l, 0.0, 0.0, 0.0]])
 
 
 @pytest.mark.title(ko="rrr_jacobian(q, l, l3)이 MuJoCo RRR의 site P 자코비안과 일치한다")

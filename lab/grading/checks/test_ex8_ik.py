@@ -42,6 +42,7 @@ from lab.grading.checks.answers import (
     rrr_poses,
     rrr_sim,
 )
+from lab.grading.checks.answers_motion import dls_key, solution_count
 from lab.grading.diagnose import diagnose
 from lab.locale import say
 from lab.robots import MODELS_DIR, RRR_L, RRR_L3, RRR_Q
@@ -49,19 +50,8 @@ from lab.sim import Sim
 
 pytestmark = pytest.mark.exercise(8)
 
-#: A target is on the workspace boundary when ‖p‖ is within this of |l − l3| or l + l3 (m).
-EDGE = 1e-9
 #: Targets are drawn at least this far (m) from the z_0 axis (where q_1 is free).
 OFF_AXIS = 0.05
-
-
-def solution_count(p, l: float, l3: float) -> int:
-    """The number of RRR configurations that reach p (geometry): 4, 2 or 0."""
-    r = float(np.linalg.norm(p))
-    inner, outer = abs(l - l3), l + l3
-    if abs(r - inner) <= EDGE or abs(r - outer) <= EDGE:
-        return 2
-    return 4 if inner < r < outer else 0
 
 
 def _targets(name: str, count: int, l: float, l3: float, q3=None) -> list[np.ndarray]:
@@ -182,15 +172,6 @@ def _jacobian_and_error(sim: Sim, site: str, q, target_q, angular: bool):
     axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
     w = axis * (angle / (2 * math.sin(angle))) if angle > 1e-9 else 0.5 * axis
     return np.vstack([jacp, jacr]), np.concatenate([e, w])
-
-
-def dls_key(J, e, lam: float) -> np.ndarray:
-    """Δq solving (JᵀJ + λ² I) Δq = Jᵀ e (for λ = 0 and a J of full row rank: Jᵀ (J Jᵀ)⁻¹ e,
-    the least-norm solution)."""
-    J, e = np.asarray(J, dtype=float), np.asarray(e, dtype=float)
-    if lam == 0.0:
-        return J.T @ np.linalg.solve(J @ J.T, e)
-    return np.linalg.solve(J.T @ J + lam * lam * np.eye(J.shape[1]), J.T @ e)
 
 
 def check_dls(student, cases, J, e, lam: float) -> None:

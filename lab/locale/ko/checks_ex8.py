@@ -10,12 +10,12 @@ MESSAGES = {
     "checks_ex8.reaches": "MuJoCo의 site P를 p = {p}에 놓는 행 q",
     "checks_ex8.count": "서로 다른 행 {k}개, 모두 p에 닿음",
     "checks_ex8.found": "p에 닿는 서로 다른 행이 {distinct}개입니다(행마다 MuJoCo 모델을 놓고 "
-                        "site P를 읽음, {tol}). 기하로 따지면 해는 {k}개입니다",
-    "checks_ex8.wrong_rows": "site P를 p에 놓지 못하는 행이 {wrong}개 있습니다({tol})",
+                        "site P를 읽음, {tol}). 기하로 따지면 해는 {k}개입니다.",
+    "checks_ex8.wrong_rows": "site P를 p에 놓지 못하는 행이 {wrong}개 있습니다({tol}).",
     "checks_ex8.repeated": "해 {k}개에 행이 {rows}개입니다: 같은 해가 되풀이되었습니다"
-                           "(q와 q + 2π는 같은 형상입니다)",
+                           "(q와 q + 2π는 같은 형상입니다).",
     "checks_ex8.rows_shape": "행마다 형상 하나인 (k, 3) 배열을 기대했지만 shape {shape}인 값을 "
-                             "받았습니다",
+                             "받았습니다.",
     # ---- the likely mistakes
     "checks_ex8.none_found": "해를 하나도 돌려주지 않았지만 p에는 닿을 수 있습니다: ‖p‖ = {r}은 "
                              "|l − l3| = {inner}과 l + l3 = {outer} 사이에 있습니다",

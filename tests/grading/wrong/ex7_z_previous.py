@@ -1,0 +1,22 @@
+# ruff: noqa: F821  (the other functions come from solutions/ex78.py)
+"""Mistake: column i of the geometric Jacobian built from z_{i-1} and o_{i-1} (B_{i-1}), the
+standard-DH numbering, where the lecture's modified convention has joint i about z_i of B_i.
+
+Graded as ../solutions/ex78.py with this file appended (tests/grading/test_checks_ex78.py
+builds it), so the definition here replaces the solution's; everything else is correct.
+"""
+
+
+def geometric_jacobian_from_table(rows, q):
+    rows = np.asarray(rows, dtype=float)
+    frames = _frames(rows, np.asarray(q, dtype=float))
+    p = frames[-1][:3, 3]
+    J = np.zeros((6, len(rows)))
+    for i, row in enumerate(rows):
+        z, o = frames[i][:3, 2], frames[i][:3, 3]      # B_{i-1}: frames[i]
+        if row[4]:
+            J[:3, i] = z
+        else:
+            J[:3, i] = np.cross(z, p - o)
+            J[3:, i] = z
+    return J
