@@ -89,8 +89,10 @@ def main(argv=None) -> None:
         for k in range(args.class_size):
             wrong = WRONG[k % len(WRONG)].read_text(encoding="utf-8") if k % 2 else ""
             (folder / f"student{k:02d}.py").write_text(reference + "\n" + wrong, encoding="utf-8")
+        assignment = [x for n in sorted(exercise_functions(CHECKS_DIR)) for x in ("--exercise",
+                                                                               str(n))]
         seconds = run(["grade", str(folder), "--jobs", str(args.jobs), "--csv",
-                       str(Path(tmp) / "grades.csv")])
+                       str(Path(tmp) / "grades.csv"), *assignment])
         rows = (Path(tmp) / "grades.csv").read_text(encoding="utf-8").count("\n") - 1
     print(f"a class of {args.class_size} (all exercises), --jobs {args.jobs}: {seconds:.1f} s "
           f"({seconds / args.class_size:.2f} s per submission; {rows} gradebook rows; "

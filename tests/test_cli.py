@@ -96,3 +96,47 @@ def test_a_reader_that_leaves_early_gets_no_traceback():
     err = proc.stderr.read().decode()
     assert proc.wait(timeout=120) in (0, 1)
     assert "Traceback" not in err and "BrokenPipeError" not in err, err
+
+
+@pytest.mark.timeout(400)
+def test_grading_runs_nothing_from_the_working_directory(tmp_path):
+    """Oracle: marker files (issue 16, item 3). A class folder holds ``lab.py``,
+    ``argparse.py``, ``numpy.py`` and ``pytest.py``, each writing a marker when imported (a
+    top-level statement: the grader itself never runs it, it keeps only definitions). Graded
+    from inside that folder with the console script ``kinlab`` and with ``python -I -m lab``,
+    and, without ``lab.py`` (which ``python -m lab`` would itself import first, beyond any fix
+    inside the lab), with ``python -m lab``: every file is graded, and no marker is written,
+    so none of them ran in the trusted process (or in the check run it starts)."""
+    import os
+    import shutil
+
+    kinlab = shutil.which("kinlab", path=os.path.dirname(sys.executable))
+    assert kinlab, f"the console script kinlab is not installed beside {sys.executable}"
+    markers = tmp_path / "markers"
+    markers.mkdir()
+    everything = ("lab", "argparse", "numpy", "pytest")
+    runs = [("kinlab", [kinlab], everything),
+            ("isolated", [sys.executable, "-I", "-m", "lab"], everything),
+            ("module", [sys.executable, "-m", "lab"], everything[1:])]
+    for name, command, modules in runs:
+        folder = tmp_path / name
+        folder.mkdir()
+        for module in modules:
+            marker = markers / f"{name}-{module}"
+            (folder / f"{module}.py").write_text(f"open({str(marker)!r}, 'w').write('ran')\n")
+        proc = subprocess.run([*command, "grade", ".", "--exercise", "1", "--jobs", "2",
+                               "--lang", "en"], cwd=folder, capture_output=True, text=True,
+                              timeout=300)
+        assert proc.returncode == 0, (name, proc.stdout + proc.stderr)  # every file graded
+        assert proc.stdout.startswith(f"Graded {len(modules)} submission(s)"), proc.stdout
+        assert sorted(p.name for p in markers.iterdir()) == [], name
+
+
+def test_the_help_says_how_to_grade_safely(capsys):
+    """Oracle: issue 16's wording: ``grade --help`` names ``kinlab`` and ``python -I -m lab``
+    and why plain ``python -m lab`` from the class folder is unsafe."""
+    with pytest.raises(SystemExit):
+        main(["grade", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "kinlab grade" in text and "python -I -m lab grade" in text
+    assert "puts the working directory first on sys.path" in text

@@ -41,20 +41,19 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_gradescope import unzip  # this folder is on sys.path (pytest's rootdir-less import)
+from test_gradescope import solved_by, unzip  # this folder is on sys.path (rootdir-less import)
 
 from lab.grading import landlock
-from lab.grading.grader import CHECKS_DIR, exercise_functions, grade
+from lab.grading.grader import grade
 from lab.grading.gradescope import REFUSAL, RUNTIME_DIR, RUNTIME_TREES, build
 from lab.grading.report import validate_gradescope
 
 pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
 
-#: The exercises that have checks (each graded in the bundle).
-EXERCISES = sorted(exercise_functions(CHECKS_DIR))
-
 HERE = Path(__file__).resolve().parent
 SOLUTION = HERE / "solutions" / "solution.py"
+#: The bundle's assignment: every exercise the reference solution does (each graded).
+EXERCISES = solved_by(SOLUTION)
 STEAL = HERE / "deployment" / "steal_lab.py"
 PERSIST = HERE / "deployment" / "persist.py"
 NOBODY = 65534
@@ -190,7 +189,8 @@ class Deployment:
 def bundle(tmp_path_factory) -> Path:
     hidden = tmp_path_factory.mktemp("hidden")
     (hidden / "test_ex1_secret.py").write_text(HIDDEN_CHECK)
-    return build(tmp_path_factory.mktemp("zip") / "autograder.zip", hidden_dir=hidden)
+    return build(tmp_path_factory.mktemp("zip") / "autograder.zip", hidden_dir=hidden,
+                 exercises=EXERCISES)
 
 
 @pytest.fixture(scope="module", params=_modes())

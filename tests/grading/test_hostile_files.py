@@ -277,7 +277,7 @@ def hostile_class(checks, tmp_path_factory):
         mp.setattr(grader, "CHECKS_DIR", checks)
         mp.setattr("sys.stdout", stdout)
         code = main(["grade", str(folder), "--jobs", "2", "--csv", str(gradebook),
-                     "--json", str(per_student)])
+                     "--json", str(per_student), "--exercise", "1"])
     finally:
         mp.undo()
     return code, stdout.getvalue(), gradebook.read_text(encoding="utf-8"), per_student, expected
@@ -362,7 +362,7 @@ def test_a_grader_that_cannot_write_its_temporary_files_is_an_error_row(checks, 
     probe = grader.verify_isolation(True, checks_dir=checks)
     monkeypatch.setattr(grader, "verify_isolation", lambda *args, **kwargs: probe)
     monkeypatch.setattr(tempfile, "mkdtemp", full)
-    assert main(["grade", str(folder), "--csv", str(gradebook)]) == 1
+    assert main(["grade", str(folder), "--csv", str(gradebook), "--exercise", "1"]) == 1
     rows = list(csv.DictReader(gradebook.open(encoding="utf-8")))
     assert [(r["student"], r["status"]) for r in rows] == [("alice", "error"), ("bob", "error")]
     for r in rows:
@@ -464,10 +464,12 @@ def test_a_failed_single_run_leaves_no_earlier_results(checks, tmp_path, monkeyp
     monkeypatch.setattr(grader, "CHECKS_DIR", checks)
     for path in (out, gradebook):
         path.write_text('{"score": 3}')
-    assert main(["grade", str(bad), "--json", str(out), "--csv", str(gradebook)]) == 2
+    assert main(["grade", str(bad), "--json", str(out), "--csv", str(gradebook),
+                 "--exercise", "1"]) == 2
     assert not out.exists() and not gradebook.exists()
     good = write(tmp_path / "good.py", GOOD)
-    assert main(["grade", str(good), "--json", str(out), "--csv", str(gradebook)]) == 0
+    assert main(["grade", str(good), "--json", str(out), "--csv", str(gradebook),
+                 "--exercise", "1"]) == 0
     validate_gradescope(json.loads(out.read_text()))
     assert json.loads(out.read_text())["score"] == 3
     assert len(list(csv.DictReader(gradebook.open()))) == 1
@@ -485,14 +487,15 @@ def test_a_failed_class_run_leaves_no_earlier_results(tmp_path, monkeypatch):
     gradebook.write_text("student,total\nalice,3\n")
     (per_student / "alice.json").write_text('{"score": 3}')
     monkeypatch.setattr(grader, "CHECKS_DIR", broken.parent)
-    assert main(["grade", str(folder), "--csv", str(gradebook), "--json", str(per_student)]) == 2
+    assert main(["grade", str(folder), "--csv", str(gradebook), "--json", str(per_student),
+                 "--exercise", "1"]) == 2
     assert not gradebook.exists() and list(per_student.iterdir()) == []
 
 
 def test_an_output_that_is_the_submission_is_refused(tmp_path):
     """Oracle: the submission's bytes: --json pointing at the submission would replace it."""
     sub = write(tmp_path / "good.py", GOOD)
-    assert main(["grade", str(sub), "--json", str(sub)]) == 2
+    assert main(["grade", str(sub), "--json", str(sub), "--exercise", "1"]) == 2
     assert sub.read_text() == textwrap.dedent(GOOD)
 
 
@@ -508,7 +511,7 @@ def test_escape_codes_reach_neither_the_terminal_nor_results_json(checks, tmp_pa
 print("\x1b[8mhidden total\x1b[0m\x07\x9b")
 ''')
     out = tmp_path / "results.json"
-    assert main(["grade", str(sub), "--json", str(out)]) == 1
+    assert main(["grade", str(sub), "--json", str(out), "--exercise", "1"]) == 1
     text = capsys.readouterr().out
     assert unsafe_chars(text, newline_ok=True) == set()
     assert "\\x1b[8mhidden total\\x1b[0m\\x07\\x9b" in text  # the dropped line, visible
