@@ -4,9 +4,13 @@
 it as a PNG or a JPEG, by the path's suffix (``save_png`` only PNGs);
 ``render_sequence(model, qs)`` renders many configurations in one OpenGL context.
 With ``frames=True`` every site is drawn as an RGB triad (x red, y green, z blue), which for the
-lab's models shows the DH frames B_0 … B_n and the tool P, exactly what the viewer shows with
-"Rendering → Frame → Site"; ``labels=True`` names every distinct frame (coinciding ones
-grouped, "B0 = B1 = B2"), ``joint_axes=True`` draws the joint axes, labelled q1, q2, …;
+lab's models shows the DH frames B_0 … B_n and the tool P, as the viewer does with
+"Rendering → Frame → Site", except where it would hide them: frames that coincide (the RRR's
+B_0, B_1, B_2 at the shoulder, the gimbal's I, F1, F2, K) are drawn apart, fanned out in the
+picture's plane around their common origin with a leader line back to it
+(:func:`frame_offsets`), and an axis hidden inside the geom that holds its site is lengthened
+(:func:`triad_lengths`); ``labels=True`` names every frame (each fanned triad by its own name),
+``joint_axes=True`` draws the joint axes, labelled q1, q2, … at the end of each line;
 ``background="light"`` gives a white background with dark labels, for slides
 (:mod:`lab.notebook` uses it).
 
@@ -34,9 +38,10 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["available_backend", "covering_camera", "free_camera", "image_format",
-           "joint_axis_labels", "joint_axis_lines", "project", "render", "render_sequence",
-           "save_image", "save_png", "site_group_labels", "site_groups"]
+__all__ = ["available_backend", "covering_camera", "frame_offsets", "free_camera",
+           "image_format", "joint_axis_labels", "joint_axis_lines", "project", "render",
+           "render_sequence", "save_image", "save_png", "site_group_labels", "site_groups",
+           "triad_lengths"]
 
 #: Backends tried, in order, when MUJOCO_GL is not set.
 CANDIDATES = ("egl", "osmesa")
@@ -119,21 +124,24 @@ def _gl_context_class(backend: str):
 
 
 def _bounds(model, data) -> tuple[np.ndarray, np.ndarray] | None:
-    """Corners (m) of the box around every non-plane geom and every site's triad (the site
-    and its frame's length, ``vis.scale.framelength`` model mean sizes, around it) at
+    """Corners (m) of the box around every non-plane geom (its own box, MuJoCo's
+    ``geom_aabb``) and every site's triad (as far as it reaches, :func:`_site_reach`) at
     ``data``; None if the model has neither."""
     import mujoco
 
     lo, hi = [], []
     planes = model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
-    if np.any(~planes):
-        r = model.geom_rbound[~planes][:, None]
-        lo.append(data.geom_xpos[~planes] - r)
-        hi.append(data.geom_xpos[~planes] + r)
+    if np.any(~planes):  # each geom's box (MuJoCo's geom_aabb, in the geom's frame) in world
+        rot = data.geom_xmat[~planes].reshape(-1, 3, 3)
+        centre = data.geom_xpos[~planes] + np.einsum("nij,nj->ni", rot,
+                                                     model.geom_aabb[~planes, :3])
+        half = np.einsum("nij,nj->ni", np.abs(rot), model.geom_aabb[~planes, 3:])
+        lo.append(centre - half)
+        hi.append(centre + half)
     if model.nsite:
-        triad = float(model.vis.scale.framelength * model.stat.meansize)
-        lo.append(data.site_xpos - triad)
-        hi.append(data.site_xpos + triad)
+        reach = _site_reach(model, data)[:, None]
+        lo.append(data.site_xpos - reach)
+        hi.append(data.site_xpos + reach)
     if not lo:
         return None
     return np.min(np.vstack(lo), axis=0), np.max(np.vstack(hi), axis=0)
@@ -176,28 +184,48 @@ def covering_camera(model, qs, azimuth: float = 135.0, elevation: float = -25.0,
     if not lo:
         return free_camera(sim, qs[0], azimuth, elevation, distance, lookat)
     lo, hi = np.min(lo, axis=0), np.max(hi, axis=0)
-    radius = max(0.5 * float(np.linalg.norm(hi - lo)), 1e-3)
-    fovy = np.deg2rad(m.vis.global_.fovy)
     return free_camera(
         sim, qs[0], azimuth, elevation,
-        distance=FILL * radius / np.sin(fovy / 2) if distance is None else distance,
+        distance=_fit_distance(m, lo, hi, azimuth, elevation) if distance is None else distance,
         lookat=0.5 * (lo + hi) if lookat is None else lookat)
 
 
-#: The free camera's distance, in units of the distance at which the sphere around the model's
-#: box just fills MuJoCo's vertical field of view (a little more: room for the labels).
-FILL = 1.05
+#: The free camera's distance, in units of the distance at which the model's box just fills
+#: the picture (a little more: room for the labels).
+FILL = 1.12
+#: The picture's width / height that :func:`free_camera` frames for (render's default 800×600).
+ASPECT = 4 / 3
+
+
+def _fit_distance(model, lo, hi, azimuth: float, elevation: float) -> float:
+    """The distance (m) from the box [lo, hi]'s centre at which a free camera at ``azimuth``
+    and ``elevation`` (degrees, MuJoCo's convention) sees all its corners, within MuJoCo's
+    vertical field of view (``vis.global_.fovy``) and the horizontal one of an :data:`ASPECT`
+    picture, times :data:`FILL`."""
+    az, el = np.deg2rad(azimuth), np.deg2rad(elevation)
+    forward = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+    up = np.array([-np.sin(el) * np.cos(az), -np.sin(el) * np.sin(az), np.cos(el)])
+    right = np.cross(forward, up)
+    tan_y = np.tan(np.deg2rad(model.vis.global_.fovy) / 2)
+    tan_x = ASPECT * tan_y
+    centre = 0.5 * (np.asarray(lo) + np.asarray(hi))
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])]) - centre
+    need = np.maximum(np.abs(corners @ up) / tan_y, np.abs(corners @ right) / tan_x)
+    distance = float(np.max(need + corners @ forward))
+    return FILL * max(distance, 1e-3)
 
 
 def free_camera(model, q=None, azimuth: float = 135.0, elevation: float = -25.0,
                 distance: float | None = None, lookat=None):
     """A free ``mujoco.MjvCamera`` that looks at the whole model at ``q``.
 
-    It aims at the centre of the box around the model's geoms (planes excluded) and sites at
-    ``q`` (default qpos0), the model's extent in that configuration, from a distance at which
-    the sphere around that box fills MuJoCo's vertical field of view
-    (``model.vis.global_.fovy``; times :data:`FILL`); or from ``distance`` (m) at ``lookat``
-    (world coordinates, m) if given.
+    It aims at the centre of the box around the model's geoms (planes excluded) and sites
+    (with their triads, fanned out where sites coincide) at ``q`` (default qpos0), the model's
+    extent in that configuration, from the distance at which that box fills the picture
+    (:func:`_fit_distance`: MuJoCo's vertical field of view ``model.vis.global_.fovy``, a
+    4:3 picture, times :data:`FILL`); or from ``distance`` (m) at ``lookat`` (world
+    coordinates, m) if given.
     ``azimuth`` and ``elevation`` are in degrees (MuJoCo's convention: azimuth about the world
     z axis, elevation negative when looking down). ``model`` is a path, MJCF text, ``MjModel``
     or :class:`lab.sim.Sim`. Pass the same camera to :func:`render` of two models to see both
@@ -214,14 +242,18 @@ def free_camera(model, q=None, azimuth: float = 135.0, elevation: float = -25.0,
     if q is not None:
         data.qpos[:] = _one_q(sim, q)
     mujoco.mj_kinematics(m, data)
-    center, radius = _extent(m, data)
-    fovy = np.deg2rad(m.vis.global_.fovy)
+    box = _bounds(m, data)
+    if box is None:
+        center, radius = _extent(m, data)
+        box = (center - radius, center + radius)
+    center = 0.5 * (box[0] + box[1])
     cam = mujoco.MjvCamera()
     mujoco.mjv_defaultFreeCamera(m, cam)
     cam.type = mujoco.mjtCamera.mjCAMERA_FREE
     cam.azimuth = float(azimuth)
     cam.elevation = float(elevation)
-    cam.distance = float(FILL * radius / np.sin(fovy / 2) if distance is None else distance)
+    cam.distance = float(_fit_distance(m, *box, azimuth, elevation) if distance is None
+                         else distance)
     cam.lookat[:] = center if lookat is None else np.asarray(lookat, dtype=float)
     return cam
 
@@ -277,7 +309,7 @@ def _size(value, name: str) -> int:
     return int(value)
 
 
-def render(model, q=None, width: int = 640, height: int = 480, frames: bool = True,
+def render(model, q=None, width: int = 800, height: int = 600, frames: bool = True,
            camera=None, labels: bool = False, frame_scale: float = 1.0,
            joint_axes: bool = False, joint_axis_length: float | None = None,
            background: str = "dark") -> np.ndarray:
@@ -286,14 +318,18 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
     - ``model``: a path to an MJCF file, MJCF text, an ``MjModel`` or a :class:`lab.sim.Sim`;
     - ``q``: the joint coordinates (qpos, shape (nq,); radians for hinges, metres for slides),
       default the model's reference configuration qpos0;
-    - ``frames``: draw every site as an RGB triad (x red, y green, z blue);
-    - ``labels``: also write each site's name beside it; sites that coincide (the RRR's B_0,
-      B_1 and B_2 at the shoulder) share one label, "B0 = B1 = B2" (:func:`site_groups`);
+    - ``frames``: draw every site as an RGB triad (x red, y green, z blue); sites that
+      coincide (the RRR's B_0, B_1 and B_2 at the shoulder; :func:`site_groups`) are fanned
+      out around their origin, shorter, each with a leader line to it (:func:`frame_offsets`);
+      an axis hidden in the geom around its site is lengthened (:func:`triad_lengths`);
+    - ``labels``: also write each site's name beside its triad (with ``frames=False``, sites
+      that coincide share one label, "B0 = B1 = B2");
     - ``joint_axes``: draw each hinge or slide joint's axis as a thin line through its anchor,
       labelled with its joint variable "q1" … (joint i moves q_i, in the model's joint order;
       MuJoCo's ``xanchor`` and ``xaxis`` at ``q``): hinges yellow, slides magenta (a shorter,
       thicker line, so that a slide on a hinge's line still shows); axes on one line share a
-      label ("q3 = q4"); ``joint_axis_length`` is each line's half-length (m, default 0.45 of
+      label ("q3 = q4"), written just beyond the line's end, along it; ``joint_axis_length``
+      is each line's half-length (m, default 0.45 of
       the model's radius at ``q``). The labels are language-neutral: MuJoCo's font has Latin
       letters only;
     - ``frame_scale``: scales the triads' length and width (MuJoCo's ``vis.scale.framelength``
@@ -320,7 +356,7 @@ def render(model, q=None, width: int = 640, height: int = 480, frames: bool = Tr
                            background=background)[0]
 
 
-def render_sequence(model, qs, width: int = 640, height: int = 480, frames: bool = True,
+def render_sequence(model, qs, width: int = 800, height: int = 600, frames: bool = True,
                     camera=None, labels: bool = False, frame_scale: float = 1.0,
                     joint_axes: bool = False, joint_axis_length: float | None = None,
                     background: str = "dark") -> list[np.ndarray]:
@@ -359,9 +395,7 @@ def render_sequence(model, qs, width: int = 640, height: int = 480, frames: bool
         m.vis.global_.offheight = max(height, m.vis.global_.offheight)
         m.vis.scale.framelength *= scale
         m.vis.scale.framewidth *= scale
-    option = mujoco.MjvOption()
-    if frames:
-        option.frame = mujoco.mjtFrame.mjFRAME_SITE
+    option = mujoco.MjvOption()  # the triads are the lab's own geoms (_add_frames)
     data = mujoco.MjData(m)
     cameras = [_camera(sim, None if q is None else _one_q(sim, q), camera) for q in rows]
     try:
@@ -381,7 +415,11 @@ def render_sequence(model, qs, width: int = 640, height: int = 480, frames: bool
             data.qpos[:] = m.qpos0 if q is None else q
             mujoco.mj_forward(m, data)
             mujoco.mjv_updateScene(m, data, option, None, cam, mujoco.mjtCatBit.mjCAT_ALL, scene)
-            texts = _site_labels(m, data) if labels else []  # first: they keep their place
+            offsets = _frame_offsets(m, data, scene) if frames else None
+            if frames:
+                _add_frames(m, data, scene, offsets)
+            # the sites' labels first: they keep their place
+            texts = _site_labels(m, data, offsets) if labels else []
             if joint_axes:
                 texts += _add_joint_axes(m, data, scene, joint_axis_length)
             if background == "light":
@@ -463,19 +501,30 @@ def _draw_texts(scene, mjr, texts, width: int, height: int, background: str) -> 
     import mujoco
 
     font = mujoco.mjtFont.mjFONT_NORMAL
-    places = project(scene, [p for p, _ in texts], width, height)
+    places = project(scene, [t[0] for t in texts], width, height)
     colour, halo = LABEL_RGB[background], HALO_RGB[background]
     char_width, char_height = np.asarray(mjr.charWidth), int(mjr.charHeight)
     taken: list[tuple[int, int, int, int]] = []  # pixel boxes of the labels written
-    for (col, row), (_, text) in zip(places, texts, strict=True):
+    for (col, row), (point, text, *along) in zip(places, texts, strict=True):
         if not np.isfinite(col):
             continue
-        # beside the point, to its right, or to its left where the right edge would cut it
         w = int(sum(char_width[ord(c)] if ord(c) < len(char_width) else char_height
                     for c in text))
-        left = col + 6 if col + 6 + w <= width - 2 else col - 6 - w
+        ahead = (project(scene, [np.asarray(point) + 1e-3 * np.asarray(along[0])], width,
+                         height)[0] - (col, row)) if along else None
+        if ahead is not None and np.all(np.isfinite(ahead)) and np.linalg.norm(ahead) > 1e-9:
+            # a line's label: centred just beyond the line's end, where the line points
+            u = ahead / np.linalg.norm(ahead)
+            reach = min(0.5 * w / max(abs(u[0]), 1e-9), 0.5 * char_height / max(abs(u[1]), 1e-9))
+            centre = np.array([col, row]) + (reach + 4) * u
+            left = round(float(centre[0]) - 0.5 * w)
+            base = round(float(centre[1]) + 0.5 * char_height)
+        else:
+            # beside the point, to its right, or to its left where the right edge would cut it
+            left = col + 6 if col + 6 + w <= width - 2 else col - 6 - w
+            base = row - 4
         left = min(max(left, 2), max(width - 2 - w, 2))
-        base = min(max(row - 4, char_height + 2), height - 4)  # pixel row of the baseline
+        base = min(max(base, char_height + 2), height - 4)  # pixel row of the baseline
         # not over a label already written: moved up or down by a line if need be
         for shift in (0, -1, 1, -2, 2):
             b = base + shift * (char_height + 1)
@@ -520,6 +569,188 @@ def site_group_labels(model, data, tol: float = 1e-9) -> list[str]:
     return [" = ".join(name(k) for k in g) for g in site_groups(model, data, tol)]
 
 
+#: Coinciding frames (B0 = B1 = B2) are drawn apart: each triad, FAN_SCALE times as long and
+#: thick, is moved FAN_RADIUS of its lengths from the frames' common origin, in the picture's
+#: plane, evenly around it (turned to where the picture has the most room: away from the
+#: other sites and geoms), with a thin leader line (:data:`LEADER_RGBA`) back to the true
+#: origin, a small dark ball.
+FAN_SCALE, FAN_RADIUS = 0.7, 1.3
+LEADER_RGBA = (0.15, 0.15, 0.2, 1.0)
+#: The triads' colours (RGBA): x red, y green, z blue, as MuJoCo draws its frames.
+TRIAD_RGBA = ((0.9, 0.0, 0.0, 1.0), (0.0, 0.9, 0.0, 1.0), (0.0, 0.0, 0.9, 1.0))
+#: A triad's axis hidden inside the geometry around its origin is lengthened to stick out of it
+#: by this factor of the distance to the geometry's surface, but to at most MAX_STRETCH times the
+#: model's triad length (a long link that holds the origin is left to hide a short axis).
+STICK_OUT, MAX_STRETCH = 1.6, 3.0
+
+
+def _geom_exit(model, data, g: int, origin, direction, width: float) -> float | None:
+    """How far (m) the ray from ``origin`` along ``direction`` runs inside geom ``g``'s box
+    (MuJoCo's ``geom_aabb`` in the geom's frame), if that geom hides an axis ``width`` thick
+    there: ``origin`` in the central half of the box (a link holding a site at its end does
+    not count) and the box wider than the axis across the ray; else None."""
+    rot = data.geom_xmat[g].reshape(3, 3)
+    centre = data.geom_xpos[g] + rot @ model.geom_aabb[g, :3]
+    half = model.geom_aabb[g, 3:]
+    p = rot.T @ (np.asarray(origin) - centre)
+    if np.any(np.abs(p) > 0.5 * half + 1e-12):
+        return None
+    d = rot.T @ np.asarray(direction)
+    across = half[np.argsort(np.abs(d))[:2]]  # the two sides most across the ray
+    if across.max() < 2.0 * width:
+        return None
+    exits = [(np.copysign(h, dk) - pk) / dk for h, pk, dk in zip(half, p, d, strict=True)
+             if abs(dk) > 1e-12]
+    return float(min(exits)) if exits else None
+
+
+def triad_lengths(model, data) -> np.ndarray:
+    """The length (m) of each site triad's x, y and z axis, shape (nsite, 3), as
+    ``render(..., frames=True)`` draws them: the model's triad length (``vis.scale.framelength``
+    model mean sizes), and longer for an axis that would be hidden inside an opaque geom
+    holding the site near its centre (ex1's hinge boxes; :func:`_geom_exit`):
+    :data:`STICK_OUT` times the way out of it, at most :data:`MAX_STRETCH` triad lengths."""
+    import mujoco
+
+    base = float(model.vis.scale.framelength * model.stat.meansize)
+    width = float(model.vis.scale.framewidth * model.stat.meansize)
+    lengths = np.full((model.nsite, 3), base)
+    solid = [g for g in range(model.ngeom)
+             if model.geom_type[g] != mujoco.mjtGeom.mjGEOM_PLANE and model.geom_rgba[g, 3] > 0.5]
+    for k in range(model.nsite):
+        axes = data.site_xmat[k].reshape(3, 3)
+        for a in range(3):
+            exits = [e for g in solid
+                     if (e := _geom_exit(model, data, g, data.site_xpos[k], axes[:, a], width))
+                     is not None]
+            inside = max((e for e in exits if STICK_OUT * e <= MAX_STRETCH * base), default=0.0)
+            lengths[k, a] = max(base, STICK_OUT * inside)
+    return lengths
+
+
+def _fanned(model, data) -> np.ndarray:
+    """Whether each site's triad is drawn apart (it coincides with another site)."""
+    fanned = np.zeros(model.nsite, dtype=bool)
+    for g in site_groups(model, data):
+        fanned[g] = len(g) > 1
+    return fanned
+
+
+def _drawn_lengths(model, data) -> np.ndarray:
+    """:func:`triad_lengths` times :data:`FAN_SCALE` for the triads drawn apart."""
+    lengths = triad_lengths(model, data)
+    lengths[_fanned(model, data)] *= FAN_SCALE
+    return lengths
+
+
+def _fan_radii(model, data, lengths) -> np.ndarray:
+    """How far (m) each site's triad is drawn from its true origin: 0 alone, else
+    :data:`FAN_RADIUS` times its group's longest drawn axis."""
+    radii = np.zeros(model.nsite)
+    for g in site_groups(model, data):
+        if len(g) > 1:
+            radii[g] = FAN_RADIUS * float(lengths[g].max())
+    return radii
+
+
+def _site_reach(model, data) -> np.ndarray:
+    """How far (m) from each site its drawing reaches: its triad, moved out if fanned."""
+    if not model.nsite:
+        return np.zeros(0)
+    lengths = _drawn_lengths(model, data)
+    return _fan_radii(model, data, lengths) + lengths.max(axis=1)
+
+
+def frame_offsets(model, data, right, up) -> np.ndarray:
+    """Where (world offset from the site, m; shape (nsite, 3)) ``render`` draws each site's
+    triad, seen with the picture's ``right`` and ``up`` unit vectors: 0 for a site alone;
+    the sites of a group that coincide (:func:`site_groups`) evenly around their origin in the
+    picture's plane, :data:`FAN_RADIUS` drawn triad lengths from it, the fan turned (in 15°
+    steps) to keep its triads farthest, on the picture, from the other sites and the geoms'
+    centres."""
+    import mujoco
+
+    lengths = _drawn_lengths(model, data) if model.nsite else np.zeros((0, 3))
+    radii = _fan_radii(model, data, lengths)
+    offsets = np.zeros((model.nsite, 3))
+    right, up = np.asarray(right, dtype=float), np.asarray(up, dtype=float)
+    plane = np.array([right, up])
+    solid = [g for g in range(model.ngeom) if model.geom_type[g] != mujoco.mjtGeom.mjGEOM_PLANE
+             and model.geom_rgba[g, 3] > 0]
+    for g in site_groups(model, data):
+        if len(g) < 2:
+            continue
+        origin = data.site_xpos[g[0]]
+        others = [data.site_xpos[k] for k in range(model.nsite) if k not in g]
+        others += [data.geom_xpos[j] for j in solid]
+        near = (np.array(others) - origin) @ plane.T if others else np.zeros((0, 2))
+        best, best_room = 0.0, -np.inf
+        for start in np.deg2rad(np.arange(0.0, 360.0, 15.0)):
+            angles = start + 2 * np.pi * np.arange(len(g)) / len(g)
+            tips = radii[g[0]] * np.column_stack([np.cos(angles), np.sin(angles)])
+            room = (np.min(np.linalg.norm(tips[:, None] - near[None], axis=-1))
+                    if len(near) else 0.0)
+            if room > best_room + 1e-9:
+                best, best_room = start, room
+        for j, k in enumerate(g):
+            angle = best + 2 * np.pi * j / len(g)
+            offsets[k] = radii[k] * (np.cos(angle) * right + np.sin(angle) * up)
+    return offsets
+
+
+def _frame_offsets(model, data, scene) -> np.ndarray:
+    import mujoco
+
+    cam = mujoco.mjv_averageCamera(scene.camera[0], scene.camera[1])
+    forward, up = np.array(cam.forward, dtype=float), np.array(cam.up, dtype=float)
+    return frame_offsets(model, data, np.cross(forward, up), up)
+
+
+def _add_frames(model, data, scene, offsets) -> None:
+    """Each site's triad as three cylinders (MuJoCo's own frame drawing: x red, y green, z
+    blue, ``vis.scale.framewidth`` mean sizes thick), of :func:`triad_lengths`, at the site
+    moved by ``offsets``; a moved triad gets a leader line to the true origin, marked by a
+    small dark ball."""
+    import mujoco
+
+    base_width = float(model.vis.scale.framewidth * model.stat.meansize)
+    lengths = _drawn_lengths(model, data)
+    fanned = _fanned(model, data)
+    marked: list[np.ndarray] = []
+    for k in range(model.nsite):
+        origin = data.site_xpos[k]
+        drawn = origin + offsets[k]
+        axes = data.site_xmat[k].reshape(3, 3)
+        width = base_width * (FAN_SCALE if fanned[k] else 1.0)
+        for a in range(3):
+            geom = _new_geom(scene)
+            if geom is None:
+                return
+            mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CYLINDER, np.zeros(3), np.zeros(3),
+                                np.eye(3).ravel(), np.array(TRIAD_RGBA[a], dtype=np.float32))
+            mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CYLINDER, width, drawn,
+                                 drawn + lengths[k, a] * axes[:, a])
+            geom.category = int(mujoco.mjtCatBit.mjCAT_DECOR)
+        if not np.any(offsets[k]):
+            continue
+        rgba = np.array(LEADER_RGBA, dtype=np.float32)
+        geom = _new_geom(scene)
+        if geom is None:
+            return
+        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3),
+                            np.eye(3).ravel(), rgba)
+        mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, 0.35 * width, origin, drawn)
+        geom.category = int(mujoco.mjtCatBit.mjCAT_DECOR)
+        if not any(np.linalg.norm(origin - o) <= 1e-9 for o in marked):
+            marked.append(origin)
+            geom = _new_geom(scene)
+            if geom is None:
+                return
+            mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_SPHERE, np.full(3, 1.2 * width),
+                                origin, np.eye(3).ravel(), rgba)
+            geom.category = int(mujoco.mjtCatBit.mjCAT_DECOR)
+
+
 def joint_axis_lines(model, data, half_length: float | None = None):
     """The lines ``render(..., joint_axes=True)`` draws: (number, joint type, anchor, axis, from,
     to) for each hinge and slide joint, numbered from 1 in the model's joint order, from
@@ -552,7 +783,8 @@ def _new_geom(scene):
 def joint_axis_labels(model, data, half_length: float | None = None
                       ) -> list[tuple[np.ndarray, str]]:
     """The labels ``render(..., joint_axes=True)`` writes: (world point, text), one per place,
-    just beyond the end of each joint's line (:func:`joint_axis_lines`). The text is the joint
+    at the end of each joint's line (:func:`joint_axis_lines`; the text is written just beyond
+    it, centred on the line's direction in the picture). The text is the joint
     variable, "q1" for the first hinge or slide joint …; axes whose labels fall on one place
     (one line: PUMA's z_4 and z_6 at q_5 = 0, the Z-X-Z gimbal's z axes at ϑ = 0) share one,
     "q4 = q6". Language-neutral: MuJoCo's font has no Hangul."""
@@ -560,8 +792,8 @@ def joint_axis_labels(model, data, half_length: float | None = None
     if half_length is None:
         half_length = 0.45 * radius
     tags: list[tuple[np.ndarray, list[int]]] = []
-    for number, _, _, axis, _, end in joint_axis_lines(model, data, half_length):
-        where = end + 0.04 * radius * axis
+    for number, *_, end in joint_axis_lines(model, data, half_length):
+        where = end
         for place, numbers in tags:
             if np.linalg.norm(place - where) <= 1e-9 * max(radius, 1.0):
                 numbers.append(number)
@@ -569,6 +801,20 @@ def joint_axis_labels(model, data, half_length: float | None = None
         else:
             tags.append((where, [number]))
     return [(where, "q" + " = q".join(map(str, numbers))) for where, numbers in tags]
+
+
+def _joint_axis_texts(model, data, half_length) -> list[tuple[np.ndarray, str, np.ndarray]]:
+    """:func:`joint_axis_labels` with each label's axis direction: (point, text, axis), so
+    that :func:`_draw_texts` writes it just beyond its line's end."""
+    radius = _extent(model, data)[1]
+    if half_length is None:
+        half_length = 0.45 * radius
+    ends = [(end, axis) for _, _, _, axis, _, end in joint_axis_lines(model, data, half_length)]
+    texts = []
+    for where, text in joint_axis_labels(model, data, half_length):
+        axis = min(ends, key=lambda e: float(np.linalg.norm(e[0] - where)))[1]
+        texts.append((where, text, axis))
+    return texts
 
 
 def _add_joint_axes(model, data, scene, half_length) -> list[tuple[np.ndarray, str]]:
@@ -592,14 +838,25 @@ def _add_joint_axes(model, data, scene, half_length) -> list[tuple[np.ndarray, s
                                  anchor - 0.7 * (anchor - start), anchor + 0.7 * (end - anchor))
         else:
             mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, width, start, end)
-    return joint_axis_labels(model, data, half_length)
+    return _joint_axis_texts(model, data, half_length)
 
 
-def _site_labels(model, data) -> list[tuple[np.ndarray, str]]:
-    """(world point, text) of each site group's label: "B0 = B1 = B2" at the group's place."""
-    groups = site_groups(model, data)
-    return [(data.site_xpos[g[0]].copy(), text)
-            for g, text in zip(groups, site_group_labels(model, data), strict=True)]
+def _site_labels(model, data, offsets=None) -> list[tuple[np.ndarray, str]]:
+    """(world point, text) of the sites' labels. Without ``offsets``: one per group of
+    coinciding sites, "B0 = B1 = B2" at the group's place; with the triads' ``offsets``
+    (:func:`frame_offsets`): a coinciding site whose triad is drawn apart gets its own name at
+    its triad's drawn origin, the others their group's label."""
+    import mujoco
+
+    labels = []
+    for g, text in zip(site_groups(model, data), site_group_labels(model, data), strict=True):
+        if offsets is None or len(g) == 1 or not np.any(offsets[g]):
+            labels.append((data.site_xpos[g[0]].copy(), text))
+            continue
+        for k in g:
+            name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_SITE, k) or f"site {k}"
+            labels.append((data.site_xpos[k] + offsets[k], name))
+    return labels
 
 
 #: The picture formats :func:`save_image` writes, by file suffix (lower case).

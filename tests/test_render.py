@@ -7,7 +7,9 @@ give two pictures; the site frames add pixels. The CLI writes a PNG that PIL rea
 The joint axes (``joint_axes=True``) change the picture where MuJoCo's own camera
 (``mjv_updateScene``'s ``scene.camera``) projects points of each joint's axis (MuJoCo's
 ``xanchor``/``xaxis``), and nowhere far from them; the axes lie on the DH frames' z_i
-(lab.dh.Chain.frames); coinciding sites (B0 = B1 = B2, by Chain.frames) share one label.
+(lab.dh.Chain.frames), their labels just beyond their ends; coinciding sites (B0 = B1 = B2, by
+Chain.frames) are drawn apart, each triad in its colours where MuJoCo's camera projects it, each
+labelled once (one shared label without the triads); an axis inside its site's box sticks out.
 
 These tests do not skip: on a machine without EGL or OSMesa they fail with lab.render's
 message saying what to install (the lab's CI machines have EGL).
@@ -63,7 +65,7 @@ def rrr_image(camera):
 
 
 def test_render_returns_an_rgb_image(rrr_image):
-    assert rrr_image.shape == (480, 640, 3) and rrr_image.dtype == np.uint8
+    assert rrr_image.shape == (600, 800, 3) and rrr_image.dtype == np.uint8  # 800 px by default
     assert rrr_image.std() > 20
     small = render(RRR, q=robots.RRR_Q, width=320, height=200)
     assert small.shape == (200, 320, 3)
@@ -72,7 +74,7 @@ def test_render_returns_an_rgb_image(rrr_image):
 def test_the_robot_is_in_the_picture_against_an_empty_scene(rrr_image, camera):
     empty = render(EMPTY, camera=camera)
     assert empty.shape == rrr_image.shape
-    assert _diff(rrr_image, empty) > 3.0
+    assert _diff(rrr_image, empty) > 2.0  # the arm, its triads and its shadow
     h, w = rrr_image.shape[:2]
     centre = (slice(h // 4, 3 * h // 4), slice(w // 4, 3 * w // 4))
     changed = np.any(rrr_image[centre] != empty[centre], axis=-1)
@@ -180,7 +182,7 @@ def test_free_camera_looks_at_the_model(camera):
 # ------------------------------------------------------------------ joint axes and labels
 
 
-def _project(model_path, q, camera, points, width=640, height=480):
+def _project(model_path, q, camera, points, width=800, height=600):
     """Pixel (column, row) of world points at ``q``: :func:`lab.render.project` on the scene
     mjv_updateScene builds (the OpenGL cameras' pose and frustum; mjr_render draws a mono
     picture from their average). Held to MuJoCo's own pixels by
@@ -230,7 +232,7 @@ def test_projection_oracle_finds_the_robot_where_mujoco_draws_it(rrr_image, came
     mujoco.mjv_updateScene(m, d, option, None, camera, mujoco.mjtCatBit.mjCAT_ALL, scene)
     (col, row), = _project(RRR, robots.RRR_Q, camera, d.site("P").xpos)
     point, ids = np.zeros(3), [np.zeros(1, np.int32) for _ in range(3)]
-    geom = mujoco.mjv_select(m, d, option, 640 / 480, col / 640, 1 - row / 480, scene, point,
+    geom = mujoco.mjv_select(m, d, option, 800 / 600, col / 800, 1 - row / 600, scene, point,
                              *ids)
     assert geom >= 0 and np.linalg.norm(point - d.site("P").xpos) < 0.03
 
@@ -398,6 +400,112 @@ def test_every_distinct_frame_has_one_label_and_coinciding_ones_share_it(name):
         for a, ga in enumerate(names):
             for gb in names[a + 1:]:
                 assert np.linalg.norm(d.site(ga[0]).xpos - d.site(gb[0]).xpos) > 1e-9
+        _fanned_frames_are_apart_and_labelled_each(m, d)
+
+
+def _fanned_frames_are_apart_and_labelled_each(m, d):
+    """With the triads fanned out (frame_offsets, seen along world y): a site alone stays at
+    its place with its label; the sites of a coinciding group get one label each, at their own
+    triad, moved the same distance in the picture's plane (⊥ the view), all apart."""
+    from lab.render import _site_labels, frame_offsets, site_groups
+
+    right, up = np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
+    offsets = frame_offsets(m, d, right, up)
+    labels = _site_labels(m, d, offsets)
+    assert sorted(t for _, t in labels) == sorted(d.site(k).name for k in range(m.nsite))
+    where = {t: p for p, t in labels}
+    for g in site_groups(m, d):
+        if len(g) == 1:
+            assert not np.any(offsets[g[0]])
+        norms = np.linalg.norm(offsets[g], axis=1)
+        if len(g) > 1:
+            # at least most of a triad's length (framelength × meansize) off the origin
+            assert np.all(norms > 0.7 * m.vis.scale.framelength * m.stat.meansize)
+            assert np.ptp(norms) < 1e-12
+            assert np.all(np.abs(offsets[g, 1]) < 1e-12)  # in the picture's plane (x-z)
+            gaps = [np.linalg.norm(offsets[a] - offsets[b]) for a in g for b in g if a < b]
+            assert min(gaps) > 0.5 * norms[0]
+        for k in g:
+            np.testing.assert_allclose(where[d.site(k).name], d.site(k).xpos + offsets[k],
+                                       atol=1e-12)
+
+
+def test_coinciding_triads_are_drawn_apart_in_their_colours(camera):
+    """Oracle: MuJoCo's camera (lab.render.project, held to mjv_select above) and a render
+    without the frames: at the RRR's lecture q, B0 = B1 = B2 (Chain.frames); the picture shows
+    each of their three triads apart, every axis in its colour (red x, green y, blue z
+    dominant) near the projection of its middle, the fanned origins ≥ 25 px apart."""
+    import mujoco
+
+    from lab.render import _drawn_lengths, frame_offsets
+
+    F = robots.rrr().frames(robots.RRR_Q)
+    assert np.allclose(F[0, :3, 3], F[2, :3, 3], atol=1e-12)
+    image = render(RRR, q=robots.RRR_Q, camera=camera).astype(int)
+    m, d = _mujoco_data(RRR, robots.RRR_Q)
+    scene = mujoco.MjvScene(m, maxgeom=1000)
+    mujoco.mjv_updateScene(m, d, mujoco.MjvOption(), None, camera,
+                           mujoco.mjtCatBit.mjCAT_ALL, scene)
+    cam = mujoco.mjv_averageCamera(scene.camera[0], scene.camera[1])
+    offsets = frame_offsets(m, d, np.cross(cam.forward, cam.up), cam.up)
+    lengths = _drawn_lengths(m, d)
+    origins = []
+    for name in ("B0", "B1", "B2"):
+        k = d.site(name).id
+        drawn = d.site_xpos[k] + offsets[k]
+        origins.append(project(scene, drawn, 800, 600)[0])
+        axes = d.site_xmat[k].reshape(3, 3)
+        for a in range(3):
+            (col, row), = project(scene, drawn + 0.6 * lengths[k, a] * axes[:, a], 800, 600)
+            r, c = round(row), round(col)
+            patch = image[r - 2:r + 3, c - 2:c + 3].reshape(-1, 3)
+            others = np.delete(patch, a, axis=1).max(axis=1)
+            assert np.any(patch[:, a] > others + 60), (name, "xyz"[a])
+    gaps = [np.linalg.norm(origins[i] - origins[j]) for i in range(3) for j in range(i)]
+    assert min(gaps) > 25
+
+
+def test_an_axis_hidden_in_its_box_is_lengthened_to_stick_out():
+    """Oracle: the box's size in the MJCF (half sizes 0.15, 0.08, 0.02 m around the site): each
+    triad axis of a site inside the box reaches beyond the box's face; the RRR's sites,
+    on joint cylinders thinner than the triads are long, keep MuJoCo's length
+    (framelength × meansize)."""
+    from lab.render import triad_lengths
+
+    box = """<mujoco><worldbody><body><joint axis="1 0 0"/><site name="S"/>
+      <geom type="box" size="0.15 0.08 0.02"/></body></worldbody></mujoco>"""
+    m, d = _mujoco_data(box, [0.4])
+    lengths = triad_lengths(m, d)[0]
+    assert np.all(lengths > np.array([0.15, 0.08, 0.02]) * 1.2)
+    assert np.all(lengths >= m.vis.scale.framelength * m.stat.meansize)
+    m, d = _mujoco_data(RRR, robots.RRR_Q)
+    np.testing.assert_allclose(triad_lengths(m, d), m.vis.scale.framelength * m.stat.meansize,
+                               rtol=1e-12)
+
+
+def test_joint_axis_labels_sit_beyond_the_end_of_their_line(camera):
+    """Oracle: MuJoCo's camera (lab.render.project) and a render without the axes: the label
+    of each joint's axis (its near-black text on the light background) lies just beyond the
+    projected end of its line, along the line's direction in the picture."""
+    import mujoco
+
+    from lab.render import joint_axis_lines
+
+    kw = dict(q=robots.RRR_Q, camera=camera, frames=False, background="light")
+    plain = render(RRR, **kw).astype(int)
+    axes = render(RRR, joint_axes=True, joint_axis_length=0.2, **kw).astype(int)
+    text = np.argwhere(np.any(plain != axes, axis=-1) & (axes.max(axis=-1) < 70))
+    m, d = _mujoco_data(RRR, robots.RRR_Q)
+    scene = mujoco.MjvScene(m, maxgeom=1000)
+    mujoco.mjv_updateScene(m, d, mujoco.MjvOption(), None, camera,
+                           mujoco.mjtCatBit.mjCAT_ALL, scene)
+    for _, _, _, _, start, end in joint_axis_lines(m, d, half_length=0.2):
+        a, b = project(scene, [start, end], 800, 600)
+        u = (b - a) / np.linalg.norm(b - a)
+        near = text[np.linalg.norm(text[:, ::-1] - b, axis=1) < 40][:, ::-1]  # (col, row)
+        assert len(near) > 10
+        centre = near.mean(axis=0) - b
+        assert centre @ u > 3 and abs(centre[0] * u[1] - centre[1] * u[0]) < 12
 
 
 def test_joint_axis_labels_are_the_joint_variables():
@@ -465,7 +573,7 @@ def test_save_image_chooses_the_format_by_the_suffix(tmp_path, rrr_image):
     for name, fmt in (("a.png", "PNG"), ("b.jpg", "JPEG"), ("c.JPEG", "JPEG")):
         path = save_image(rrr_image, tmp_path / name)
         with Image.open(path) as im:
-            assert im.format == fmt and im.size == (640, 480)
+            assert im.format == fmt and im.size == (800, 600)
             back = np.asarray(im.convert("RGB"))
         if fmt == "PNG":
             assert np.array_equal(back, rrr_image)
