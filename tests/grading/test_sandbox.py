@@ -622,3 +622,107 @@ def test_hostile_kill_everything(tmp_path):
             np.testing.assert_allclose(student.call("rot_y", 0.3), A_y(0.3), atol=1e-15)
         # the concurrent worker of another submission was not touched
         np.testing.assert_allclose(victim.call("rot_x", 0.2), A_x(0.2), atol=1e-15)
+
+
+# -- one process holds the submission (seccomp); its disk is accounted where it is spent -------
+
+ATTACKS = Path(__file__).parent / "attacks"
+#: Layers without namespaces (no private, size-limited /tmp): the scratch is on the machine's
+#: disk, as in Docker and for a normal user, and only the accounting bounds it.
+NO_NAMESPACES = "landlock,seccomp,uid"
+
+CHANNELS = """\
+import os, socket, subprocess, threading
+import numpy as np
+
+def _try(action, *args):
+    try:
+        action(*args)
+        return 1.0
+    except OSError:
+        return 0.0
+
+def rot_x(alpha):
+    ran = []
+    t = threading.Thread(target=lambda: ran.append(1.0))
+    t.start()
+    t.join()
+    return [_try(os.fork), _try(subprocess.run, ["/bin/true"]), _try(socket.socket),
+            _try(socket.socket, socket.AF_UNIX), _try(os.kill, os.getppid(), 0),
+            _try(os.kill, os.getpid(), 0), _try(socket.socketpair), sum(ran)]
+"""
+
+
+def test_seccomp_refuses_processes_programs_sockets_and_signals_but_not_threads(tmp_path):
+    """Oracle: the filter's rules (lab/grading/isolation/seccomp.py), observed from the
+    student's side: fork, exec, socket() of any family and a signal to the parent fail; a
+    thread, a signal to itself and a socketpair work."""
+    with StudentProcess(_submission(tmp_path, CHANNELS), FAST) as student:
+        flags = student.call("rot_x", 0.0)
+        assert "seccomp" in student.measures, student.measures
+    np.testing.assert_array_equal(flags, [0, 0, 0, 0, 0, 1, 1, 1])
+
+
+MEMORY = """\
+import threading
+import numpy as np
+
+_held = []
+
+def _hold():
+    try:
+        block = np.ones(1024**3 // 8)  # 1 GB, touched
+        _held.append(block)
+    except MemoryError:
+        pass
+
+def rot_x(alpha):
+    threads = [threading.Thread(target=_hold) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return [len(_held)]
+"""
+
+
+@pytest.mark.timeout(60)
+def test_the_memory_limit_holds_for_the_whole_submission(tmp_path):
+    """Oracle: RLIMIT_AS (2 GB) bounds one process, and seccomp leaves one process: of four
+    threads allocating 1 GB each, at most one can succeed beside the interpreter and numpy."""
+    with StudentProcess(_submission(tmp_path, MEMORY), Limits(call_seconds=30)) as student:
+        held = student.call("rot_x", 0.0)
+        assert "seccomp" in student.measures
+    assert held[0] <= 1
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("attack", ["disk_background", "disk_hidden", "disk_unlinked"])
+def test_the_disk_quota_holds_wherever_the_bytes_are(attack, monkeypatch):
+    """Oracle: Limits.disk_bytes. A writer that keeps going after its call returned (a
+    thread), files in a folder made unlistable, deleted files held open: each is stopped
+    with the quota's error, every later call fails fast without a new worker, and close()
+    leaves nothing (the sandbox's folder is gone)."""
+    if ROOT:
+        monkeypatch.setenv(LAYERS_ENV, NO_NAMESPACES)
+    limits = Limits(call_seconds=5, disk_bytes=16 * 1024**2)
+    with StudentProcess(load_submission(ATTACKS / f"{attack}.py"), limits) as student:
+        outer = student._state.outer
+        errors = []
+        deadline = time.monotonic() + 20
+        while not errors and time.monotonic() < deadline:
+            for func in ("rot_x", "rot_y"):
+                try:
+                    student.call(func, 0.1)
+                except StudentError as exc:
+                    errors.append(exc)
+            time.sleep(0.05)
+        assert errors, "the quota never stopped it"
+        assert errors[0].kind == "crashed" and "wrote more than 16 MB" in errors[0].message
+        starts = student._state.starts
+        with pytest.raises(StudentError, match="wrote more than 16 MB"):
+            student.call("rot_z", 0.1)
+        assert student._state.starts == starts  # no new worker: it is stopped for good
+        uid = student.sandbox_uid
+    assert not outer.exists()
+    _assert_nothing_left(uid)

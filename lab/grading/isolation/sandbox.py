@@ -474,7 +474,9 @@ class StudentProcess:
 
     def _check_disk(self) -> None:
         """_Disk when the submission holds more files than the limit (see :meth:`_State.over`)."""
-        if self._state.over_disk or self._state.over(self.limits):
+        st = self._state
+        if st.over_disk or st.over(self.limits):
+            st.over_disk = True  # stopped for good: every later call fails fast
             raise _Disk
 
     def _parse_reply(self, line: bytes, rid: int) -> np.ndarray:
