@@ -400,7 +400,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Write every figure of lab.plots into a folder: the RRR's DH frames, the "
         "DH parameters drawn on the RRR and on the PUMA 560, the Euler and Cardan rate "
         "singularities, both gimbals' Jacobian singular values, the "
-        "RRR's workspace and its frame errors against MuJoCo, and the gimbal-lock GIF. "
+        "RRR's workspace and its frame errors against MuJoCo, its det J over (q2, q3) with "
+        "the singular curves and its manipulability ellipsoids, and the gimbal-lock GIF. "
         "Prints each path.",
     )
     p.add_argument("--out", default="figures", metavar="DIR",

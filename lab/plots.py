@@ -1079,11 +1079,13 @@ def save_all(out_dir, formats=("png", "svg")) -> list[Path]:
     on the RRR (at that q) and on the PUMA 560 (d ≠ 0 and skew axes, at :data:`PUMA560_DH_Q`),
     by :func:`plot_dh_parameters`; the Euler Z-X-Z and
     Cardan X-Y-Z rates; both gimbals' singular values; the RRR's workspace; the RRR's frame
-    errors against MuJoCo over 2000 random configurations (one figure per format each), and
+    errors against MuJoCo over 2000 random configurations, its det J over (q2, q3) and its
+    manipulability ellipsoids (:mod:`lab.plots_velocity`) (one figure per format each), and
     the Z-X-Z gimbal-lock GIF.
     """
     from lab import robots
     from lab.compare import compare
+    from lab.plots_velocity import FIGURES as VELOCITY_FIGURES
 
     if isinstance(formats, str):
         formats = (formats,)
@@ -1111,6 +1113,7 @@ def save_all(out_dir, formats=("png", "svg")) -> list[Path]:
         ("rrr_workspace", lambda: plot_workspace(rrr)),
         ("rrr_frame_errors", frame_errors_figure),
     ]
+    figures += list(VELOCITY_FIGURES)  # the RRR's det J and manipulability (lab.plots_velocity)
     paths = []
     for name, make in figures:
         fig = make()

@@ -51,7 +51,8 @@ from lab.sim import Sim, gimbal_jacobian_singular_values
 MODELS = robots.MODELS_DIR
 FIGURES = ["rrr_chain", "rrr_dh_parameters", "puma560_dh_parameters", "euler_zxz_rates",
            "cardan_xyz_rates", "gimbal_zxz_singular_values",
-           "gimbal_xyz_singular_values", "rrr_workspace", "rrr_frame_errors"]
+           "gimbal_xyz_singular_values", "rrr_workspace", "rrr_frame_errors",
+           "rrr_det_jacobian", "rrr_manipulability"]  # the last two: lab.plots_velocity
 UNITS = re.compile(r"\(.+\)|\[.+\]")
 
 
