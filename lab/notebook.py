@@ -209,7 +209,7 @@ def _display_png(image, sim, kind: str) -> None:
             metadata={"image/png": {"width": w, "height": h}, **_marker(sim, kind)})
 
 
-def show_render(model, q=None, *, width: int = 480, height: int = 360, frames: bool = True,
+def show_render(model, q=None, *, width: int = 800, height: int = 600, frames: bool = True,
                 labels: bool = True, background: str = "light", joint_axes: bool = False,
                 camera=None) -> Rendered | None:
     """Render ``model`` at ``q`` (:func:`lab.render.render`; default its reference
@@ -277,9 +277,9 @@ def _slider_range(sim, j) -> tuple[float, float]:
     return 0.0, PRISMATIC_SPAN
 
 
-def render_slider(model, *, joints=None, q0=None, width: int = 480, height: int = 360,
+def render_slider(model, *, joints=None, q0=None, width: int = 800, height: int = 600,
                   labels: bool = True, background: str = "light", camera=None,
-                  on_change=None) -> SliderPanel:
+                  on_change=None) -> SliderPanel | None:
     """One slider per hinge or slide joint of ``model`` (or per joint named in ``joints``) and
     the render below them, which follows the sliders (displayed at once; returns a
     :class:`SliderPanel`, which a cell ending with the call does not show again).
@@ -294,9 +294,10 @@ def render_slider(model, *, joints=None, q0=None, width: int = 480, height: int 
     the configuration (shape (nq,)); what it prints appears below the render. The picture and
     the printout live in an ipywidgets ``Output``: executed without a frontend (nbclient), the
     function renders once with ``q0`` and calls ``on_change(q0)``; an error there is raised
-    in the cell.
+    in the cell. Without ipywidgets (a kernel that lacks it: VS Code, a bare venv) it prints one
+    line in the student's language saying so, shows the picture at ``q0`` (marked kind
+    ``"image"``) and calls ``on_change(q0)``; it then returns None.
     """
-    import ipywidgets as widgets
     from IPython.display import display
 
     sim = _sim(model)
@@ -306,35 +307,58 @@ def render_slider(model, *, joints=None, q0=None, width: int = 480, height: int 
     if on_change is not None and not callable(on_change):
         raise ValueError(f"on_change: expected a function of q or None; got {on_change!r}")
     ids = _joint_ids(sim, joints)
-    sliders = []
-    for j in ids:
-        lo, hi = _slider_range(sim, j)
+    ranges = [_slider_range(sim, j) for j in ids]
+    for j, (lo, hi) in zip(ids, ranges, strict=True):
         adr = int(sim.model.jnt_qposadr[j])
         if not lo - 1e-12 <= q0[adr] <= hi + 1e-12:
             raise ValueError(f"q0: joint {sim.joint_names[j]!r} starts at {q0[adr]:g}, outside "
                              f"its slider's range [{lo:g}, {hi:g}]")
-        sliders.append(widgets.FloatSlider(
-            value=float(np.clip(q0[adr], lo, hi)), min=lo, max=hi, step=(hi - lo) / 200,
-            description=sim.joint_names[j], readout_format=".3f", continuous_update=False,
-            layout=widgets.Layout(width="420px")))
     corners = [q0]
-    for k, j in enumerate(ids):  # each slider at its ends and middle, the others at q0
-        for end in (sliders[k].min, 0.5 * (sliders[k].min + sliders[k].max), sliders[k].max):
+    for j, (lo, hi) in zip(ids, ranges, strict=True):  # each slider's ends and middle
+        for end in (lo, 0.5 * (lo + hi), hi):
             q = q0.copy()
             q[int(sim.model.jnt_qposadr[j])] = end
             corners.append(q)
+    options = dict(width=width, height=height, labels=labels, background=background)
+    try:
+        import ipywidgets as widgets
+    except ImportError:  # a plain kernel (VS Code, a bare venv): one picture instead
+        _static_slider(sim, q0, np.array(corners), camera, options, on_change)
+        return None
+    sliders = [widgets.FloatSlider(
+        value=float(np.clip(q0[int(sim.model.jnt_qposadr[j])], lo, hi)), min=lo, max=hi,
+        step=(hi - lo) / 200, description=sim.joint_names[j], readout_format=".3f",
+        continuous_update=False, layout=widgets.Layout(width="600px"))
+        for j, (lo, hi) in zip(ids, ranges, strict=True)]
     try:
         camera = _steady_camera(sim, np.array(corners), camera)
     except RuntimeError:  # no offscreen OpenGL: each drawing says so, the numbers still follow
         camera = None
-    panel = SliderPanel(sim, ids, sliders, q0, camera,
-                        dict(width=width, height=height, labels=labels, background=background),
-                        on_change)
+    panel = SliderPanel(sim, ids, sliders, q0, camera, options, on_change)
     display(panel.box)
     panel._draw(initial=True)
     for slider in sliders:
         slider.observe(panel._changed, names="value")
     return panel
+
+
+def _static_slider(sim, q0, corners, camera, options, on_change) -> None:
+    """What :func:`render_slider` shows without ipywidgets: one line in the student's language
+    saying so, the picture at ``q0`` (from the camera the sliders would have had), then
+    ``on_change(q0)``."""
+    from lab.locale import say
+    from lab.render import render
+
+    print(say("notebook.no_widgets"))
+    try:
+        camera = _steady_camera(sim, corners, camera)
+        image = render(sim, q0, camera=camera, **options)
+    except RuntimeError as exc:  # no offscreen OpenGL here either
+        _no_picture(exc)
+    else:
+        _display_png(image, sim, "image")
+    if on_change is not None:
+        on_change(q0.copy())
 
 
 class SliderPanel:
@@ -404,7 +428,7 @@ def _gif(images, fps: float) -> bytes:
     return buffer.getvalue()
 
 
-def show_animation(model, qs, *, fps: float = 12, width: int = 400, height: int = 300,
+def show_animation(model, qs, *, fps: float = 12, width: int = 480, height: int = 360,
                    labels: bool = True, background: str = "light", camera=None) -> None:
     """Render ``model`` at every row of ``qs`` (shape (n, nq)) and display an animated GIF
     (looping forever, ``fps`` frames per second, marked with :data:`RENDER_MARKER`), seen from

@@ -4,7 +4,9 @@ Oracles: MuJoCo's own renderer (lab.render.render at the same q and camera gives
 pixels the notebook shows), PIL (the displayed bytes are a PNG / an animated GIF of the asked
 size and frame count), the nbformat/ipywidgets protocol (the marker metadata, the sliders'
 widget state: one FloatSlider per joint, the model's range or [-π, π]), numpy's own
-get_printoptions, matplotlib's rcParams. Argument errors are checked by their messages.
+get_printoptions, matplotlib's rcParams, IPython's display protocol (what a cell's last
+expression shows). Argument errors are checked by their messages. Without ipywidgets (made
+unimportable through sys.modules) the slider is one picture and one Korean line.
 """
 
 from __future__ import annotations
@@ -24,7 +26,6 @@ from nbformat.v4 import new_code_cell, new_notebook
 from notebook_runner import run_notebook
 from PIL import Image
 
-from lab import notebook
 from lab.notebook import (
     RENDER_MARKER,
     find_renders,
@@ -71,6 +72,18 @@ CELLS = [
     "fig, ax = plt.subplots(figsize=(3, 2))\nax.semilogy([0, 1], [1e-9, 1e-3])\n"
     "ax.set_title('각속도 ϑ ψ φ ω, −1')\nax.set_xlabel(r'$\\vartheta$ (rad)')\n"
     "ax.set_ylabel(r'오차 $|\\dot\\psi|$')\nplt.show()",
+    # 7: the returned image alone (already shown: nothing), 8: a slice of it (a plain array)
+    "img",
+    "img[:1, :2]",
+    # 9: an error of the first drawing is raised in the cell; one after a move is shown
+    "try:\n"
+    f"    render_slider('rrr', width={W}, height={H}, on_change=lambda q: 1 / 0)\n"
+    "except ZeroDivisionError:\n    print(json.dumps({'raised': True}))\n"
+    "def picky(q):\n    if q[1] < 0:\n        raise ValueError('q2 < 0')\n"
+    f"later = render_slider('rrr', q0=[0, 0.2, 0], width={W}, height={H}, on_change=picky)\n"
+    "later.sliders['q2'].value = -0.3\n"
+    "print(json.dumps({'moved': later.q.tolist(), 'output': later.output.model_id,\n"
+    "                  'first': panel.output.model_id}))",
 ]
 
 
@@ -113,6 +126,7 @@ def test_show_render_displays_one_marked_png_of_mujocos_render(executed):
     assert [o.output_type for o in outputs] == ["display_data"]
     out = outputs[0]
     assert out.metadata[RENDER_MARKER] == {"render": "rrr", "kind": "image"}
+    assert out.metadata["image/png"] == {"width": W, "height": H}  # W != H: not swapped
     with _image(out, "image/png") as im:
         assert im.format == "PNG" and im.size == (W, H)
         pixels = np.asarray(im.convert("RGB"))
@@ -126,7 +140,12 @@ def test_render_slider_has_one_slider_per_joint_and_the_render_follows(executed)
     hinges are unlimited, so [-π, π]); lab.render.render at the sliders' q (the md5 of the
     expected image equals the md5 of the picture in the Output widget); on_change's printout."""
     state = _widget_state(executed)
-    sliders = [m["state"] for m in state.values() if m["model_name"] == "FloatSliderModel"]
+    first = _json_line(_cell(executed, 9))["first"]  # the Output of the cell-3 panel
+    box, = [m["state"] for m in state.values() if m["model_name"] == "VBoxModel"
+            and f"IPY_MODEL_{first}" in m["state"]["children"]]
+    sliders = [state[c.removeprefix("IPY_MODEL_")]["state"] for c in box["children"][:-1]]
+    assert all(state[c.removeprefix("IPY_MODEL_")]["model_name"] == "FloatSliderModel"
+               for c in box["children"][:-1])
     assert sorted(s["description"] for s in sliders) == ["q1", "q2", "q3"]
     for s in sliders:
         assert abs(s["min"] + math.pi) < 1e-12 and abs(s["max"] - math.pi) < 1e-12
@@ -136,9 +155,8 @@ def test_render_slider_has_one_slider_per_joint_and_the_render_follows(executed)
     views = [o for o in _cell(executed, 3).outputs
              if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
     assert len(views) == 1 and len(_cell(executed, 3).outputs) == 1
-    outputs = [m["state"]["outputs"] for m in state.values() if m["model_name"] == "OutputModel"]
-    assert len(outputs) == 1
-    shown = outputs[0]  # after the move: the new render, then the new printout
+    assert state[first]["model_name"] == "OutputModel"
+    shown = state[first]["state"]["outputs"]  # after the move: the new render, the printout
     marked = [o for o in shown if RENDER_MARKER in o.get("metadata", {})]
     assert len(marked) == 1 and marked[0]["metadata"][RENDER_MARKER]["kind"] == "slider"
     with _image(marked[0], "image/png") as im:
@@ -157,6 +175,7 @@ def test_show_animation_displays_a_looping_gif_with_one_frame_per_row(executed):
     assert len(outputs) == 1
     out = outputs[0]
     assert out.metadata[RENDER_MARKER] == {"render": "gimbal_zxz", "kind": "animation"}
+    assert out.metadata["image/gif"] == {"width": W, "height": H}
     with _image(out, "image/gif") as im:
         assert im.format == "GIF" and im.size == (W, H)
         assert im.n_frames == 5 and im.info.get("loop") == 0
@@ -169,8 +188,38 @@ def test_show_animation_displays_a_looping_gif_with_one_frame_per_row(executed):
 
 
 def test_find_renders_counts_cells_and_widget_outputs(executed):
+    """Oracle: the cells above: one image, one animation, and the sliders' Outputs (the first
+    panel's after its move, the second's after its move: the render then the error, the
+    first's error at its first drawing, with its render)."""
     kinds = sorted(o["metadata"][RENDER_MARKER]["kind"] for o in find_renders(executed))
-    assert kinds == ["animation", "image", "slider"]
+    assert kinds == ["animation", "image", "slider", "slider", "slider"]
+
+
+def test_the_returned_image_is_not_echoed_but_a_slice_is_shown_as_an_array(executed):
+    """Oracle: IPython's display protocol in the kernel (a cell's last expression is displayed
+    through ``_ipython_display_``) and numpy's repr: the image show_render returned, already
+    shown, displays nothing; a slice of it is a plain array, shown as numpy prints it (the
+    light background's white sky, 255)."""
+    assert _cell(executed, 7).outputs == []
+    outputs = _cell(executed, 8).outputs
+    assert len(outputs) == 1 and "image/png" not in outputs[0].get("data", {})
+    expected = repr(np.full((1, 2, 3), 255, dtype=np.uint8))
+    assert outputs[0]["data"]["text/plain"] == expected
+
+
+def test_an_error_of_the_first_drawing_is_raised_and_a_later_one_shown(executed):
+    """Oracle: the kernel's outputs and the ipywidgets state nbclient recorded: on_change
+    failing at the first drawing raises in the cell (caught there); failing after a slider
+    moved, the error is shown in that panel's Output (an error output naming it), after the
+    new render, and the slider holds the new value."""
+    got = _json_line(_cell(executed, 9))
+    text = "".join(o.get("text", "") for o in _cell(executed, 9).outputs
+                   if o.output_type == "stream")
+    assert json.loads(text.splitlines()[0]) == {"raised": True}
+    assert got["moved"] == pytest.approx([0.0, -0.3, 0.0], abs=1e-12)
+    shown = _widget_state(executed)[got["output"]]["state"]["outputs"]
+    assert [o["output_type"] for o in shown] == ["display_data", "error"]
+    assert shown[1]["ename"] == "ValueError" and shown[1]["evalue"] == "q2 < 0"
 
 
 def test_figures_show_inline_without_a_missing_glyph(executed):
@@ -208,6 +257,7 @@ def test_import_is_light():
     (lambda: show_render("rrr", labels="yes"), r"labels: expected True or False; got 'yes'"),
     (lambda: render_slider("rrr", joints=["q9"]), r"joints: no hinge or slide joint named 'q9'"),
     (lambda: render_slider("rrr", joints="q1"), r"joints: expected a non-empty list"),
+    (lambda: render_slider("rrr", joints=[]), r"joints: expected a non-empty list .* got \[\]"),
     (lambda: render_slider("rrr", q0=[0, 0]), r"q0: expected 3 finite numbers"),
     (lambda: render_slider("rrr", q0=[4.0, 0, 0]), r"q0: joint 'q1' starts at 4, outside"),
     (lambda: render_slider("rrr", on_change=3), r"on_change: expected a function"),
@@ -233,16 +283,74 @@ def test_a_limited_slide_gets_its_range_and_an_unlimited_hinge_pi():
     assert _slider_range(sim, ids[1]) == (-math.pi, math.pi)
 
 
-def test_rendered_is_an_array_not_echoed_but_a_slice_is():
-    image = np.zeros((2, 2, 3), np.uint8).view(notebook.Rendered)
-    image._shown = True
-    assert isinstance(image, np.ndarray) and image[0]._shown is False
-
-
 def test_notebook_is_a_lazy_submodule_of_lab():
-    import lab
+    """Oracle: sys.modules of a fresh interpreter (this one imported lab.notebook already):
+    ``import lab`` leaves it out, ``lab.notebook`` imports it, the same module object."""
+    code = ("import importlib, sys, lab\n"
+            "before = 'lab.notebook' in sys.modules\n"
+            "module = lab.notebook\n"
+            "print(before, module is importlib.import_module('lab.notebook'), "
+            "'notebook' in dir(lab))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60, cwd=Path(__file__).parent)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split() == ["False", "True", "True"]
 
-    assert "notebook" in dir(lab) and lab.notebook is notebook
+
+SLIDE_AND_HINGE = """<mujoco><compiler angle="radian"/><worldbody>
+  <body><joint name="free_slide" type="slide" axis="1 0 0"/><geom size="0.05"/>
+    <body><joint name="held_hinge" axis="0 0 1" range="-0.4 1.1" limited="true"/>
+      <geom size="0.05"/></body></body></worldbody></mujoco>"""
+
+
+def test_an_unlimited_slide_spans_prismatic_span_and_a_limited_hinge_its_range():
+    """Oracle: render_slider's documented ranges: an unlimited slide [0, PRISMATIC_SPAN] m
+    (lab.robots), a limited joint its jnt_range from the MJCF (-0.4, 1.1), whatever its type."""
+    from lab.notebook import _joint_ids, _sim, _slider_range
+    from lab.robots import PRISMATIC_SPAN
+
+    sim = _sim(SLIDE_AND_HINGE)
+    slide, hinge = _joint_ids(sim, None)
+    assert _slider_range(sim, slide) == (0.0, PRISMATIC_SPAN) and PRISMATIC_SPAN > 0
+    assert _slider_range(sim, hinge) == pytest.approx((-0.4, 1.1), abs=1e-12)
+
+
+def test_without_ipywidgets_the_slider_is_one_picture_and_one_korean_line(monkeypatch,
+                                                                           capsys):
+    """Oracle: a Python where ``import ipywidgets`` fails (sys.modules entry None, as Python
+    documents), IPython's display (recorded), lab.locale's Korean text and lab.render at the
+    slider's fixed camera (covering_camera over the sliders' ranges): render_slider prints
+    that one line, displays that one marked PNG (its size in the metadata) at q0, calls
+    on_change(q0) and returns None; with ipywidgets it would show widgets (not recorded here:
+    the sliders test above)."""
+    import IPython.display
+
+    from lab.locale import catalog
+    from lab.notebook import _sim
+    from lab.render import covering_camera, render
+
+    shown, called = [], []
+    monkeypatch.setitem(sys.modules, "ipywidgets", None)
+    monkeypatch.setattr(IPython.display, "display",
+                        lambda obj, **kw: shown.append((obj, kw)))
+    q0 = [0.1, 0.2, 0.3]
+    assert render_slider("rrr", q0=q0, width=W, height=H, on_change=called.append) is None
+    printed = capsys.readouterr().out.splitlines()
+    assert printed == [catalog("ko")["notebook.no_widgets"]]
+    assert len(shown) == 1
+    bundle, kw = shown[0]
+    assert kw["metadata"][RENDER_MARKER] == {"render": "rrr", "kind": "image"}
+    assert kw["metadata"]["image/png"] == {"width": W, "height": H}
+    with Image.open(io.BytesIO(bundle["image/png"])) as im:
+        pixels = np.asarray(im.convert("RGB"))
+    sim = _sim("rrr")
+    corners = [q0] + [[q1, 0.2, 0.3] for q1 in (-math.pi, 0.0, math.pi)] + [
+        [0.1, q2, 0.3] for q2 in (-math.pi, 0.0, math.pi)] + [
+        [0.1, 0.2, q3] for q3 in (-math.pi, 0.0, math.pi)]
+    expected = render(sim, q0, width=W, height=H, labels=True, background="light",
+                      camera=covering_camera(sim, np.array(corners)))
+    assert np.array_equal(pixels, expected)
+    assert len(called) == 1 and np.array_equal(called[0], q0)
 
 
 def test_the_model_may_be_text_path_name_mjmodel_or_sim():
@@ -270,7 +378,7 @@ def test_a_camera_dict_keeps_its_angles_and_the_view_stays_fixed():
     assert (cam.azimuth, cam.elevation) == (90.0, -10.0)
     from lab.render import covering_camera
 
-    ref = covering_camera(sim, qs)
+    ref = covering_camera(sim, qs, azimuth=90.0, elevation=-10.0)  # the box fit at those angles
     assert cam.distance == pytest.approx(ref.distance, abs=1e-12)
     np.testing.assert_allclose(cam.lookat, ref.lookat, atol=1e-12)
     with pytest.raises(ValueError, match="camera: expected a dict with keys among"):
