@@ -549,6 +549,10 @@ def grade_table(student, cases, func: str, model, *, tol: float = 1e-6, seed: in
     gets only z_2 right, or any constant that fits nothing, scores 0. ``tol`` is 1e-6, as in the
     other exercises, so that float32 answers pass; every mistake the diagnosis names is off by
     1e-3 or more.
+
+    The feedback (the official grade) names the first wrong frame, the diagnosed mistake and
+    the row to fix as received, never a corrected row: the corrected row
+    (:attr:`Verdict.expected_row`) stays with :func:`check_table`'s caller.
     """
     m = _load(model)
     ids, types = model_joints(m)
@@ -570,21 +574,17 @@ def grade_table(student, cases, func: str, model, *, tol: float = 1e-6, seed: in
         if not ok and k == verdict.frame:
             mistake = say("assignment.mistake", reason=verdict.reason)
             note = say("assignment.first_wrong", k=k, prev=k - 1, tol=f"{tol:g}")
-            if verdict.expected_row is not None:
-                r, row = verdict.expected_row
-                note += say("assignment.row", r=r, prev=r - 1, yours=_row_text(rows[r - 1]),
-                            right=_row_text(row))
+            if verdict.expected_row is not None:  # the row to fix, never a corrected one
+                r = verdict.expected_row[0]
+                note += say("assignment.row", r=r, prev=r - 1, yours=_row_text(rows[r - 1]))
         elif not ok:
             note = say("assignment.after", k=k, first=verdict.frame)
-        got_row = expected = None
+        got_row = None
         if not ok:
             r = verdict.expected_row[0] if verdict.expected_row is not None else k
             got_row = rows[r - 1]
-            if verdict.expected_row is not None and k == verdict.frame:
-                expected = np.asarray(verdict.expected_row[1])
         cases.check(ok, input=say("assignment.input", func=func, k=k), func=func,
-                    key=key, tol=tol, got=got_row, expected=expected, note=note,
-                    mistake=mistake)
+                    key=key, tol=tol, got=got_row, note=note, mistake=mistake)
     return verdict
 
 

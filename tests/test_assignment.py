@@ -184,7 +184,7 @@ def test_each_single_mistake_is_rejected_at_its_frame_and_named(name):
 #: Each mistake's words in the Korean reason (the lecture's terms).
 KOREAN = {"swapped_a_d": "a와 d가 바뀌었습니다", "standard_dh": "표준 DH의 행",
           "a_off": "값이 틀렸습니다", "a_sign": "부호가 틀렸습니다",
-          "theta_offset": "공통 법선과 다릅니다", "not_parallel": "평행하지 않고",
+          "theta_offset": "공통 수선과 다릅니다", "not_parallel": "평행하지 않고",
           "alpha_sign": "부호가 틀렸습니다", "d_off": "어긋났습니다"}
 _NUMBER = re.compile(r"-?\d+\.\d+ m|\d+°|[α-ωa-z]_\d")
 
@@ -245,7 +245,38 @@ def test_grade_table_feedback_is_in_the_language_in_use(lang):
     inp, mistake, note, later = words[lang]
     assert inp in first["input"] and mistake in first["mistake"] and note in first["note"]
     assert first["mistake"].endswith(".") and later in after["note"]
-    assert "(0, 0, 0.325, 0)" in first["note"]        # the corrected row 2, in both languages
+    assert "(0, 0, 0.325, 0)" in first["note"]        # the row to fix as received, both languages
+    assert "(0, 0.325, 0, 0)" not in first["note"]    # never the corrected one
+
+
+def _texts(fields) -> str:
+    """Everything a case record would show a student: its texts and arrays, as text."""
+    return " ".join(str(v) for k, v in fields.items() if k != "key")
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_official_feedback_names_the_frame_and_the_mistake_but_no_correct_row(name):
+    """Oracle: check_table's corrected row (test_each_single_mistake_is_rejected_at_its_frame
+    shows it makes the table right): for every hand-made mistake, grade_table's cases (the
+    official feedback) name the first wrong frame and the diagnosed mistake, hold the
+    student's row, and neither the corrected row (as the feedback writes rows, or as numbers)
+    nor an ``expected`` value, in both languages."""
+    from lab.assignment import _row_text
+
+    for label, table, mistake, frame, _words in _wrong_tables(name):
+        for lang in ("ko", "en"):
+            cases = _Cases()
+            with use(lang):
+                verdict = grade_table(_Student(table), cases, f"{name}_dh_table", name)
+            assert (verdict.mistake, verdict.frame) == (mistake, frame), label
+            records = [fields for _, fields in cases.records]
+            assert all(fields.get("expected") is None for fields in records), label
+            shown = " ".join(_texts(fields) for fields in records)
+            assert f"B_{frame}" in shown and verdict.reason in shown, label
+            if verdict.expected_row is not None:
+                r, row = verdict.expected_row
+                assert _row_text(row) not in shown, (label, lang, shown)
+                assert _row_text(np.asarray(table)[r - 1]) in shown, (label, lang)
 
 
 def _set_row(t, i, row):

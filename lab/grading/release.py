@@ -20,6 +20,22 @@ unchanged. The notebook records the exercise it is for, from its file name ``ex<
 ``metadata["kinematics_lab"] = {"exercise": N}`` (what ``grade`` reads when it is given no
 ``--exercise``).
 
+What a student sees before acting holds no answer:
+
+- a code cell tagged :data:`REVEAL_TAG` (the reveal after a ``predict`` prompt; the code cell
+  right after a cell tagged ``predict`` counts as one) may open with
+  the answer as comment lines, ``# 답: …`` and the comment lines that follow it; in the student
+  version those lines leave the cell and become a markdown cell placed right after it, the
+  answer folded in ``<details><summary>답과 설명 …</summary>`` (read after running), and the
+  reveal's input is hidden (``"jupyter": {"source_hidden": true}`` and Colab's
+  ``"cellView": "form"``, with a ``#@title`` line), since its checks state what it shows;
+- cells tagged :data:`SOLUTION_TAG` (ex6's 풀이 보기: the lab's own tables) are left out;
+- an answer comment (:data:`ANSWER_MARK`) anywhere else in a code cell is an error.
+
+:func:`release_solutions` (``release --solutions DIR``) writes the after-deadline versions for
+instructors to hand out later: the instructor notebooks cleaned the same way (outputs, run
+metadata) with their solutions, answers and solution cells kept.
+
 Errors (``ValueError``, naming the notebook and the cell): a marker without its partner, a
 nested BEGIN, a marker line that is not exactly a marker comment, a block outside a function, a
 cell that does not parse as Python before or after the replacement; an output folder inside the
@@ -78,18 +94,24 @@ import nbformat
 from lab.grading.report import write_bytes_atomic
 
 __all__ = [
+    "ANSWER_MARK",
     "EXERCISES_DIR",
+    "REVEAL_TAG",
     "SETUP_TAG",
     "SHARED_PAGES",
+    "SOLUTION_TAG",
     "STUB",
     "clean_notebook",
     "exercise_number",
     "pack",
     "release",
     "release_notebook",
+    "release_solutions",
     "setup_cell",
+    "solutions_notebook",
     "source_checkout",
     "student_source",
+    "student_wheel",
 ]
 
 #: The ``lab`` package's folder; the source checkout is its parent (see :func:`source_checkout`).
@@ -103,6 +125,16 @@ STUB = 'raise NotImplementedError("{name}: 여기에 코드를 작성하세요")
 SHARED_PAGES = ("RULES.md",)
 #: The tag of the first code cell that :func:`pack` puts in every notebook.
 SETUP_TAG = "kinematics-lab-setup"
+#: The tag of a predict prompt's reveal cell: its opening answer comment moves after it.
+REVEAL_TAG = "reveal"
+#: The tag of a cell only the after-deadline (solutions) versions hold.
+SOLUTION_TAG = "solution"
+#: How an answer comment starts (``# 답: …``); none is left in a student version's code.
+ANSWER_MARK = "# 답"
+#: The title a hidden reveal shows (Colab's form title; Jupyter shows the folded input).
+REVEAL_TITLE = "#@title 확인 셀: 예측을 정한 다음 실행하세요 (코드는 숨겨 두었습니다)"
+#: The summary of the folded answer placed after a reveal.
+ANSWER_SUMMARY = "답과 설명 (위 셀을 실행한 다음에 열어 보세요)"
 #: Released files and the folders created for them.
 FILE_MODE, DIR_MODE = 0o644, 0o755
 
@@ -113,6 +145,8 @@ _NOTEBOOK_METADATA = ("kernelspec", "language_info")
 _RUN_METADATA = ("execution", "ExecuteTime", "collapsed", "scrolled")
 _EXERCISE_FILE = re.compile(r"ex(?P<n>[0-9]+)_.*\.ipynb")
 _METADATA_KEY = "kinematics_lab"  # nb.metadata["kinematics_lab"] = {"exercise": N}
+_ANSWER = re.compile(r"^[ \t]*#[ \t]*답[ \t]*[:：]")
+_PREDICT_TAG = "predict"  # a predict prompt (markdown); the code cell after it is its reveal
 
 
 def _parse(source: str, where: str, when: str) -> ast.Module:
@@ -208,23 +242,101 @@ def clean_notebook(nb):
     return clean
 
 
+def _tags(cell) -> list[str]:
+    return list(cell.get("metadata", {}).get("tags", []))
+
+
+def split_answer(source: str) -> tuple[str, str]:
+    """(the answer, the rest) of a reveal cell's source: the answer is the opening comment
+    block that starts with ``# 답:`` (up to the first line that is not a comment), as text
+    without the ``#`` and the ``답:``; ("", source) when the cell does not open with one."""
+    lines = source.split("\n")
+    if not lines or not _ANSWER.match(lines[0]):
+        return "", source
+    end = 1
+    while end < len(lines) and lines[end].lstrip().startswith("#"):
+        end += 1
+    text = [re.sub(r"^[ \t]*#[ \t]?", "", line) for line in lines[:end]]
+    text[0] = _ANSWER.sub("", lines[0]).strip()
+    return "\n".join(text).strip(), "\n".join(lines[end:]).lstrip("\n")
+
+
+def _hidden_input(cell) -> None:
+    """Fold the cell's input: JupyterLab's ``jupyter.source_hidden``, Colab's form view with a
+    title line (:data:`REVEAL_TITLE`)."""
+    jupyter = dict(cell.metadata.get("jupyter", {}))
+    jupyter["source_hidden"] = True
+    cell.metadata["jupyter"] = jupyter
+    cell.metadata["cellView"] = "form"
+    if not cell.source.startswith("#@title"):
+        cell.source = REVEAL_TITLE + "\n" + cell.source
+
+
+def _answer_cell(answer: str, reveal):
+    """The markdown cell placed after a reveal: its answer, folded."""
+    cell = nbformat.v4.new_markdown_cell(
+        f"<details><summary>{ANSWER_SUMMARY}</summary>\n\n{answer}\n\n</details>",
+        metadata={"tags": ["answer"]})
+    if "id" in reveal:
+        cell["id"] = (reveal["id"] + "-answer")[-64:]
+    else:
+        del cell["id"]
+    return cell
+
+
 def release_notebook(nb, name: str = "notebook"):
     """The student version of a notebook (an ``nbformat`` v4 node; a new node is returned).
 
     Code cells: solutions replaced (:func:`student_source`), outputs and execution counts
-    removed. Every cell: run metadata removed. The notebook: metadata reduced to
-    ``kernelspec`` and ``language_info``, plus ``kinematics_lab: {"exercise": N}`` when
-    ``name``, the notebook's file name, is ``ex<N>_*.ipynb``. ``name`` also names the notebook
-    in error messages.
+    removed. Every cell: run metadata removed. Cells tagged :data:`SOLUTION_TAG`: left out.
+    Reveals (tagged :data:`REVEAL_TAG`, or the code cell right after a markdown cell tagged
+    ``predict``): their opening answer comment (:func:`split_answer`)
+    moves into a folded markdown cell after them, their input is hidden. The notebook:
+    metadata reduced to ``kernelspec`` and ``language_info``, plus
+    ``kinematics_lab: {"exercise": N}`` when ``name``, the notebook's file name, is
+    ``ex<N>_*.ipynb``. ``name`` also names the notebook in error messages; an answer comment
+    left in any other code cell is a ``ValueError``.
     """
     student = clean_notebook(nb)
+    cells = []
     for k, cell in enumerate(student.cells):
+        if SOLUTION_TAG in _tags(cell):
+            continue
+        answer = ""
         if cell.cell_type == "code":
-            cell.source = student_source(cell.source, f"{name}, cell {k}")
+            where = f"{name}, cell {k}"
+            cell.source = student_source(cell.source, where)
+            after_prompt = k > 0 and _PREDICT_TAG in _tags(student.cells[k - 1])
+            if REVEAL_TAG in _tags(cell) or after_prompt:
+                answer, cell.source = split_answer(cell.source)
+                _hidden_input(cell)
+            for n, line in enumerate(cell.source.split("\n"), 1):
+                if _ANSWER.match(line):
+                    raise ValueError(f"{where}: line {n} is an answer comment ({line.strip()!r}) "
+                                     f"that a student would see; only the opening comment of a "
+                                     f"cell tagged {REVEAL_TAG!r} may hold the answer (it moves "
+                                     f"after the cell), or tag the cell {SOLUTION_TAG!r}")
+        cells.append(cell)
+        if answer:
+            cells.append(_answer_cell(answer, cell))
+    student.cells = cells
+    _record_exercise(student, name)
+    return student
+
+
+def solutions_notebook(nb, name: str = "notebook"):
+    """The after-deadline version of an instructor notebook (a new node): cleaned as
+    :func:`clean_notebook`, its solutions, answers and solution cells kept, recording its
+    exercise as :func:`release_notebook` does."""
+    solutions = clean_notebook(nb)
+    _record_exercise(solutions, name)
+    return solutions
+
+
+def _record_exercise(nb, name: str) -> None:
     exercise = exercise_number(name)
     if exercise is not None:
-        student.metadata[_METADATA_KEY] = nbformat.from_dict({"exercise": exercise})
-    return student
+        nb.metadata[_METADATA_KEY] = nbformat.from_dict({"exercise": exercise})
 
 
 def _inside(path: Path, folder: Path) -> bool:
@@ -268,15 +380,17 @@ def _exercises_dir(src_dir) -> Path:
     return EXERCISES_DIR.resolve()
 
 
-def _released(src: Path) -> list[tuple[str, object]]:
+def _released(src: Path, version=None) -> list[tuple[str, object]]:
     """(file name, student version) of every notebook in ``src``, sorted by name; every one
-    validated before anything is written."""
+    validated before anything is written. ``version``: what makes the version
+    (default :func:`release_notebook`)."""
+    version = release_notebook if version is None else version
     paths = sorted(src.glob("*.ipynb"))
     if not paths:
         raise ValueError(f"no notebooks (*.ipynb) in {str(src)!r}")
     released = []
     for path in paths:
-        student = release_notebook(_read_notebook(path), path.name)
+        student = version(_read_notebook(path), path.name)
         _validate(student, path.name)
         released.append((path.name, student))
     return released
@@ -308,13 +422,26 @@ def release(out_dir, src_dir=None) -> list[Path]:
     folder, no notebooks, or a notebook that cannot be released (see the module docstring);
     nothing is written then.
     """
+    return _release(out_dir, src_dir, release_notebook, "the student versions", "--out")
+
+
+def release_solutions(out_dir, src_dir=None) -> list[Path]:
+    """Write the after-deadline version of every notebook in ``src_dir`` into ``out_dir``
+    (:func:`solutions_notebook`: solutions, answers and solution cells kept; outputs and run
+    metadata stripped), with the shared pages; as :func:`release` otherwise (``release
+    --solutions DIR``). For instructors to hand out once the deadline has passed."""
+    return _release(out_dir, src_dir, solutions_notebook, "the solution versions",
+                    "--solutions")
+
+
+def _release(out_dir, src_dir, version, what: str, option: str) -> list[Path]:
     src = _exercises_dir(src_dir)
     out = Path(out_dir).resolve()
     if _inside(out, src):
-        raise ValueError(f"refusing to write the student versions into {str(out)!r}: it is inside "
+        raise ValueError(f"refusing to write {what} into {str(out)!r}: it is inside "
                          f"the instructor notebooks' folder {str(src)!r}, whose files they would "
-                         f"replace or sit beside; choose another --out")
-    released = _released(src)
+                         f"replace or sit beside; choose another {option}")
+    released = _released(src, version)
     pages = _shared_pages(src)
     _make_dirs(out)
     written = [_write(out / name, _notebook_bytes(nb)) for name, nb in released]
@@ -443,6 +570,130 @@ def build_wheel(repo: Path, dest: Path, skip: tuple[Path, ...] = ()) -> Path:
         return _write(dest / wheels[0].name, wheels[0].read_bytes())
 
 
+#: The check modules inside the wheel (see :func:`student_wheel`).
+_CHECK_MODULE = re.compile(r"lab/grading/checks/[^/]+\.py")
+
+
+def _hidden_marker(node: ast.expr) -> bool:
+    """Whether a decorator or mark is ``pytest.mark.hidden`` (bare, called, or with a true or
+    non-constant flag); ``hidden(False)`` marks a check visible."""
+    func, args = (node.func, node.args) if isinstance(node, ast.Call) else (node, [])
+    if ast.unparse(func) not in ("pytest.mark.hidden", "mark.hidden"):
+        return False
+    return not (args and isinstance(args[0], ast.Constant) and not args[0].value)
+
+
+def _marks(value: ast.expr) -> list[ast.expr]:
+    return list(value.elts) if isinstance(value, ast.List | ast.Tuple) else [value]
+
+
+def strip_hidden_checks(source: str, where: str = "check module") -> str | None:
+    """A check module's source without its checks marked hidden (``@pytest.mark.hidden``):
+    each marked test function or class is cut out, decorators included, with the blank lines
+    after it; everything else stays byte for byte. None when the whole module is hidden (its
+    ``pytestmark`` holds the mark). ``ValueError`` when the result does not parse."""
+    tree = ast.parse(source)
+    defs = ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef
+
+    def hidden(node) -> bool:
+        return isinstance(node, defs) and any(_hidden_marker(d) for d in node.decorator_list)
+
+    def span(node) -> tuple[int, int]:  # 0-based [first, last) lines, decorators included
+        return min([node.lineno, *(d.lineno for d in node.decorator_list)]) - 1, node.end_lineno
+
+    cuts: list[tuple[int, int]] = []
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and any(
+                isinstance(t, ast.Name) and t.id == "pytestmark" for t in node.targets):
+            if any(_hidden_marker(m) for m in _marks(node.value)):
+                return None
+        if hidden(node):
+            cuts.append(span(node))
+        elif isinstance(node, ast.ClassDef):
+            methods = [n for n in node.body if hidden(n)]
+            cuts += [span(node)] if methods and len(methods) == len(node.body) else \
+                [span(m) for m in methods]
+    if not cuts:
+        return source
+    lines = source.splitlines(keepends=True)
+    keep = [True] * len(lines)
+    for first, last in cuts:
+        while last < len(lines) and not lines[last].strip():
+            last += 1
+        keep[first:last] = [False] * (last - first)
+    stripped = "".join(line for line, k in zip(lines, keep, strict=True) if k)
+    stripped = stripped.rstrip("\n") + "\n"
+    try:
+        ast.parse(stripped)
+    except SyntaxError as exc:
+        raise ValueError(f"{where}: does not parse once its hidden checks are cut out "
+                         f"(line {exc.lineno}: {exc.msg})") from None
+    return stripped
+
+
+def _record_hash(data: bytes) -> str:
+    import base64
+    import hashlib
+
+    digest = base64.urlsafe_b64encode(hashlib.sha256(data).digest()).rstrip(b"=").decode()
+    return f"sha256={digest}"
+
+
+def student_wheel(data: bytes) -> bytes:
+    """The student build of the lab's wheel (its bytes): every check module
+    (``lab/grading/checks/*.py``) without its checks marked hidden
+    (:func:`strip_hidden_checks`; a module hidden as a whole is left out), the wheel's RECORD
+    rewritten to match (hashes and sizes). Every other entry is copied as it is, with its
+    date, mode and compression. The instructors' bundles (Gradescope) and ``--hidden-dir``
+    keep the hidden checks; a student who runs the pack's grader sees only the visible ones."""
+    import io
+
+    changed: dict[str, bytes | None] = {}
+    with zipfile.ZipFile(io.BytesIO(data)) as z:
+        infos = z.infolist()
+        for info in infos:
+            if _CHECK_MODULE.fullmatch(info.filename):
+                text = z.read(info).decode("utf-8")
+                stripped = strip_hidden_checks(text, info.filename)
+                if stripped != text:
+                    changed[info.filename] = None if stripped is None else \
+                        stripped.encode("utf-8")
+        records = [i for i in infos if i.filename.endswith(".dist-info/RECORD")]
+        if len(records) != 1:
+            raise ValueError(f"not a wheel: {len(records)} .dist-info/RECORD files")
+        buffer = io.BytesIO()
+        with zipfile.ZipFile(buffer, "w") as out:
+            for info in infos:
+                if info.filename in changed and changed[info.filename] is None:
+                    continue
+                body = changed.get(info.filename)
+                if info is records[0]:
+                    body = _rewrite_record(z.read(info).decode("utf-8"), changed).encode()
+                out.writestr(info, z.read(info) if body is None else body,
+                             compress_type=info.compress_type)
+    return buffer.getvalue()
+
+
+def _rewrite_record(record: str, changed: dict[str, bytes | None]) -> str:
+    """The wheel's RECORD with the changed files' hashes and sizes, the dropped files gone."""
+    import csv
+    import io
+
+    rows = []
+    for row in csv.reader(io.StringIO(record)):
+        if not row:
+            continue
+        if row[0] in changed:
+            body = changed[row[0]]
+            if body is None:
+                continue
+            row = [row[0], _record_hash(body), str(len(body))]
+        rows.append(row)
+    text = io.StringIO()
+    csv.writer(text, lineterminator="\n").writerows(rows)
+    return text.getvalue()
+
+
 def _title(nb, default: str) -> str:
     """The notebook's title: the first line of its first markdown cell, without the '#'s."""
     for cell in nb.cells:
@@ -452,11 +703,74 @@ def _title(nb, default: str) -> str:
     return default
 
 
+_EXERCISE_CHECKS = re.compile(r"lab/grading/checks/test_ex(?P<n>[0-9]+)_[^/]*\.py")
+
+
+def check_points(wheel: bytes) -> dict[int, dict[str, tuple[int, float]]]:
+    """What the check modules of a wheel (its bytes) grade, read off their source with ``ast``:
+    ``{exercise: {"visible": (checks, points), "hidden": (checks, points)}}``. A check is a
+    top-level ``test_*`` function; its points are its ``pytest.mark.points(p)``, its exercise
+    the module's ``pytestmark = pytest.mark.exercise(n)`` (else the file name's number), and it
+    is hidden when it is marked ``pytest.mark.hidden`` (as :func:`strip_hidden_checks` reads
+    it)."""
+    import io
+
+    out: dict[int, dict[str, list[float]]] = {}
+    with zipfile.ZipFile(io.BytesIO(wheel)) as z:
+        for name in sorted(z.namelist()):
+            match = _EXERCISE_CHECKS.fullmatch(name)
+            if not match:
+                continue
+            tree = ast.parse(z.read(name).decode("utf-8"))
+            exercise, module_hidden = int(match["n"]), False
+            for node in tree.body:
+                if isinstance(node, ast.Assign) and any(
+                        isinstance(t, ast.Name) and t.id == "pytestmark" for t in node.targets):
+                    for mark in _marks(node.value):
+                        module_hidden |= _hidden_marker(mark)
+                        if isinstance(mark, ast.Call) and ast.unparse(mark.func).endswith(
+                                "mark.exercise") and mark.args and \
+                                isinstance(mark.args[0], ast.Constant):
+                            exercise = int(mark.args[0].value)
+            for node in tree.body:
+                if not (isinstance(node, ast.FunctionDef) and node.name.startswith("test_")):
+                    continue
+                points = 0.0
+                for d in node.decorator_list:
+                    if isinstance(d, ast.Call) and ast.unparse(d.func).endswith("mark.points") \
+                            and d.args and isinstance(d.args[0], ast.Constant):
+                        points = float(d.args[0].value)
+                hidden = module_hidden or any(_hidden_marker(d) for d in node.decorator_list)
+                kind = out.setdefault(exercise, {"visible": [0, 0.0], "hidden": [0, 0.0]})
+                kind["hidden" if hidden else "visible"][0] += 1
+                kind["hidden" if hidden else "visible"][1] += points
+    return {n: {k: (int(v[0]), v[1]) for k, v in kinds.items()}
+            for n, kinds in sorted(out.items())}
+
+
+def _graded_section(graded: dict[int, dict[str, tuple[int, float]]]) -> str:
+    """The README's table of what is graded (from :func:`check_points`)."""
+    rows = []
+    for n, kinds in graded.items():
+        (vc, vp), (hc, hp) = kinds["visible"], kinds["hidden"]
+        rows.append(f"| 연습 {n} | {vc}개, {format_points(vp)}점 | {hc}개, {format_points(hp)}점 |")
+    return "\n".join(["| 연습 | 이 묶음의 채점기에 있는 검사 | 강사만 가진 숨은 검사 |",
+                      "|---|---|---|", *rows])
+
+
+def format_points(points: float) -> str:
+    return f"{points:g}"
+
+
 def student_readme(wheel_name: str, lectures: list[tuple[str, str]],
-                   exercises: list[tuple[str, str]], errata: bool, rules: bool = False) -> str:
+                   exercises: list[tuple[str, str]], errata: bool, rules: bool = False,
+                   graded: dict | None = None) -> str:
     """The pack's README.md, in Korean: what is in it, opening the notebooks in Jupyter or
-    Colab, grading one's own notebook. ``lectures`` and ``exercises``: (file name, title);
-    ``rules``: whether the pack has ``exercises/RULES.md``."""
+    Colab, grading one's own notebook, and what the pack holds and what is graded (the lab's
+    readable reference functions and ``extract``, no answers and no hidden checks, how the
+    instructor grades). ``lectures`` and ``exercises``: (file name, title); ``rules``: whether
+    the pack has ``exercises/RULES.md``; ``graded``: :func:`check_points` of the instructor's
+    wheel (the table of visible and hidden checks per exercise; left out when None)."""
     rows = [f"| `{name}` | {title} |" for name, title in lectures]
     rows += [f"| `exercises/{name}` | {title} |" for name, title in exercises]
     if rules:
@@ -466,10 +780,11 @@ def student_readme(wheel_name: str, lectures: list[tuple[str, str]],
         rows.append("| `errata.md` | 정오표: 강의 자료에서 틀리거나 서로 어긋난 곳과, 이 실습이 "
                     "대신 따르는 것 |")
     rows.append(f"| `{wheel_name}` | `lab` 패키지 (휠 파일): 노트북이 쓰는 기구학 라이브러리, "
-                f"MuJoCo 모델, 채점기 |")
+                f"MuJoCo 모델, 채점기 (공개 검사만) |")
     first = exercises[0][0] if exercises else "ex1_rotations.ipynb"
     n = exercise_number(first) or 1
     table = "\n".join(rows)
+    graded_table = "" if not graded else "\n" + _graded_section(graded) + "\n"
     return f"""\
 # 로봇 기구학 실습: 학생용 묶음
 
@@ -532,7 +847,27 @@ import, 함수 정의(def), 상수만 가져오고, 학생 코드는 `numpy` 와
 Colab 에서는 **파일 → 다운로드 → .ipynb 다운로드** 로 저장한 노트북을 내 컴퓨터에서 채점하거나,
 그 파일을 **파일** 패널에 올리고 새 코드 셀에서 `!python -m lab grade {first}` 를 실행합니다
 (이 셀은 채점기가 무시합니다).
-"""
+
+## 이 묶음에 든 것과 채점되는 것
+
+**이 묶음에는 답이 없습니다.** 연습 노트북의 채점 함수는 비어 있습니다. 예측 문제("예측해 보세요")
+아래의 확인 셀은 코드가 접혀 있고, 답과 설명은 그 아래에 접혀 있습니다. 먼저 예측하고, 셀을 실행한
+다음 여세요. 힌트는 방법을 알려 줄 뿐 완성된 답을 주지 않습니다. 연습 6의 "풀이 보기"(lab이 모델에서
+읽어 낸 표와 그림)는 이 묶음에 없고, 마감 뒤에 강사가 풀이판(solutions)으로 나눠 줍니다.
+
+**이 묶음으로 계산할 수 있는 것.** 숨기지 않았으니 알아 두세요. 휠의 `lab` 패키지에는 강의 노트북이
+쓰는 기구학 함수의 참고 구현(`lab.rotations`, `lab.transforms`, `lab.dh` 등)이 들어 있고 누구나 읽을
+수 있습니다. `python -m lab extract`는 가지고 있는 MuJoCo 모델에서 강의의 다섯 단계로 맞는 DH 표를
+읽어 냅니다. 연습의 목적은 이 함수들을 **직접** 만들어 보는 것입니다. 강사는 제출물을 서로, 그리고
+lab의 소스와 비교하는 유사도 검사를 돌릴 수 있고, 옮겨 쓴 코드는 그 보고서에 드러납니다.
+
+**채점되는 것.** 공식 점수는 강사의 채점기가 강사가 정한 연습으로 매깁니다 (노트북에 적힌 연습
+번호를 따르지 않습니다). 이 묶음의 채점기에는 **공개 검사**만 있습니다. 강사의 채점기에는 같은 공개
+검사에 더해, 여러분이 보지 못한 입력으로 같은 함수를 확인하는 **숨은 검사**(hidden checks)가 있고,
+연습 6은 여러분이 보지 못한 로봇(그림과 치수로만 주어지는 모델)의 표로도 채점할 수 있습니다. 그러니
+이 묶음에서 만점이어도 공식 점수가 만점이라는 뜻은 아닙니다: 특별한 입력만이 아니라 어떤 입력에서도
+맞는 함수를 만드세요.
+{graded_table}"""
 
 
 _PACK_FILES = re.compile(r"README\.md|errata\.md|.*\.ipynb|.*\.whl|\.ipynb_checkpoints")
@@ -631,6 +966,8 @@ def pack(out_dir, *, zip_path=None, src_dir=None, notebooks_dir=None, wheel=None
             built = build_wheel(repo, staging, skip=tuple(p for p in (out, zipped) if p))
         else:
             built = _write(staging / Path(wheel).name, Path(wheel).read_bytes())
+        graded = check_points(built.read_bytes())
+        _write(built, student_wheel(built.read_bytes()))  # no hidden checks for students
         _make_dirs(staging / "exercises")
         for name, nb in lectures:
             _write(staging / name, _notebook_bytes(_with_setup_cell(nb, built.name)))
@@ -642,7 +979,8 @@ def pack(out_dir, *, zip_path=None, src_dir=None, notebooks_dir=None, wheel=None
             _write(staging / "errata.md", errata.read_bytes())
         readme = student_readme(built.name, [(n, _title(nb, n)) for n, nb in lectures],
                                 [(n, _title(nb, n)) for n, nb in exercises], errata.is_file(),
-                                rules=any(page.name == "RULES.md" for page in pages))
+                                rules=any(page.name == "RULES.md" for page in pages),
+                                graded=graded)
         _write(staging / "README.md", readme.encode("utf-8"))
         _swap_into_place(staging, out)
     except BaseException:

@@ -142,7 +142,7 @@ EX6 = {
                               {"en": ["a and d swapped in row 2"],
                                "ko": ["2행에서 a와 d가 바뀌었습니다"]}),
     "ex6_scara_theta_offset": ("scara_dh_table", "scara", "theta_offset", 3,
-                               {"en": ["θ_2", "common normal"], "ko": ["θ_2에", "공통 법선"]}),
+                               {"en": ["θ_2", "common normal"], "ko": ["θ_2에", "공통 수선"]}),
     "ex6_stanford_not_parallel": ("stanford_dh_table", "stanford", "not_parallel", 4,
                                   {"en": ["not parallel", "90°"], "ko": ["평행하지 않고", "90°"]}),
     "ex6_stanford_theta_offset": ("stanford_dh_table", "stanford", "theta_offset", 5,

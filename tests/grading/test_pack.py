@@ -565,3 +565,102 @@ def test_the_setup_cell_is_one_python_statement_with_no_top_level_import():
     with pytest.raises(ValueError):
         setup_cell("x.whl; rm -rf /")
 
+
+
+# --- the pack's wheel is a student build (issue 15, item 2) -----------------------------------
+
+CHECKS = ROOT / "lab" / "grading" / "checks"
+
+
+def _checks_of(source: str) -> dict[str, tuple[float, bool]]:
+    """{test function: (points, hidden)} of a check module, read with ``ast``: the points of
+    its ``pytest.mark.points(p)``, hidden when a decorator is ``pytest.mark.hidden`` (bare or
+    called with no false flag)."""
+    import ast
+
+    out = {}
+    for node in ast.parse(source).body:
+        if not (isinstance(node, ast.FunctionDef) and node.name.startswith("test_")):
+            continue
+        points, hidden = None, False
+        for d in node.decorator_list:
+            call = d if isinstance(d, ast.Call) else None
+            text = ast.unparse(d.func if call else d)
+            if text == "pytest.mark.points":
+                points = float(call.args[0].value)
+            elif text == "pytest.mark.hidden":
+                hidden = not (call and call.args and not call.args[0].value)
+        out[node.name] = (points, hidden)
+    return out
+
+
+def test_the_packs_wheel_holds_no_hidden_check(wheel):
+    """Oracle: the checkout's check modules and the wheel read as a zip: the checkout marks at
+    least six checks hidden (so this can fail); in the wheel no check module has one, and each
+    holds exactly the checkout's visible checks with their points; the student build of a student
+    build is the same bytes; the RECORD's sha256 and size match every entry (PEP 376)."""
+    import base64
+    import csv
+
+    sources = {f"lab/grading/checks/{p.name}": p.read_text(encoding="utf-8")
+               for p in CHECKS.glob("*.py")}
+    instructor = {name: _checks_of(text) for name, text in sources.items()}
+    assert sum(h for checks in instructor.values() for _, h in checks.values()) >= 6
+    with zipfile.ZipFile(wheel) as z:
+        entries = {n: z.read(n) for n in z.namelist()}
+    assert set(sources) <= set(entries)
+    for name, checks in instructor.items():
+        shipped = _checks_of(entries[name].decode("utf-8"))
+        assert shipped == {f: ph for f, ph in checks.items() if not ph[1]}, name
+    # a student build stays as it is (nothing hidden is left to cut, entries copied as they are)
+    assert release_module.student_wheel(wheel.read_bytes()) == wheel.read_bytes()
+    (record,) = [n for n in entries if n.endswith(".dist-info/RECORD")]
+    rows = list(csv.reader(entries[record].decode().splitlines()))
+    assert {r[0] for r in rows} == set(entries)
+    for path, digest, size in rows:
+        if path == record:
+            continue
+        want = base64.urlsafe_b64encode(hashlib.sha256(entries[path]).digest()).rstrip(b"=")
+        assert digest == "sha256=" + want.decode() and int(size) == len(entries[path]), path
+
+
+@pytest.mark.timeout(300)
+def test_the_student_wheels_checks_still_grade(wheel, tmp_path):
+    """Oracle: the grader run with the checkout's checks: the wheel's check modules (copied to
+    a folder, ``grade(checks_dir=…)``) grade the instructor's ex4 notebook with exactly the
+    visible checks of the checkout's run, full marks, and no hidden check."""
+    from lab.grading.grader import grade
+
+    folder = tmp_path / "checks"
+    folder.mkdir()
+    with zipfile.ZipFile(wheel) as z:
+        for name in z.namelist():
+            if name.startswith("lab/grading/checks/") and name.endswith(".py"):
+                (folder / Path(name).name).write_bytes(z.read(name))
+    notebook = NOTEBOOKS / "exercises" / "ex4_dh.ipynb"
+    student = grade(notebook, exercises=[4], checks_dir=folder)
+    full = grade(notebook, exercises=[4])
+    assert any(c.hidden for c in full.checks) and not any(c.hidden for c in student.checks)
+    assert [(c.name, c.points) for c in student.checks] == \
+        [(c.name, c.points) for c in full.checks if not c.hidden]
+    assert student.max_score > 0 and student.score == student.max_score
+
+
+def test_the_readme_says_what_the_pack_holds_and_what_is_graded(pack_dir):
+    """Oracle: the checkout's check modules (``ast``, as above): the README says there are no
+    answers and no hidden checks in the pack, that the lab's reference functions and extract
+    are there to read and run, how the instructor grades (hidden checks, a robot the student
+    has not seen, the similarity report), and for each exercise the number and points of the
+    pack's checks and of the instructor's hidden ones."""
+    text = (pack_dir / "README.md").read_text(encoding="utf-8")
+    for words in ("답이 없습니다", "풀이판", "숨은 검사", "참고 구현", "extract", "유사도 검사",
+                  "보지 못한 로봇", "공개 검사"):
+        assert words in text, words
+    for path in sorted(CHECKS.glob("test_ex*.py")):
+        n = int(re.match(r"test_ex(\d+)_", path.name)[1])
+        checks = _checks_of(path.read_text(encoding="utf-8")).values()
+        visible = [p for p, h in checks if not h]
+        hidden = [p for p, h in checks if h]
+        row = (f"| 연습 {n} | {len(visible)}개, {sum(visible):g}점 | "
+               f"{len(hidden)}개, {sum(hidden):g}점 |")
+        assert row in text, row

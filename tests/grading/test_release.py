@@ -5,15 +5,22 @@ every solution block must be gone from the student version, every other cell byt
 Python's ``ast`` (each graded function still defined, its body raising NotImplementedError),
 Jupyter (the student version runs, failing only with NotImplementedError) and the grader (the
 instructor versions score full marks, the student versions 0, each check failing because of
-NotImplementedError).
+NotImplementedError). What a student sees holds no answer (issue 15, item 2): ``tokenize`` and
+``ast`` walk every released code cell for answer comments, calls of the lab's extraction and
+names that only the instructor's solutions use; the instructor's ``# 답`` comments, read here
+with a regex, are what the folded answer cells after the reveals must hold.
 """
 
 from __future__ import annotations
 
 import ast
+import builtins
+import io
 import json
+import keyword
 import os
 import re
+import tokenize
 from pathlib import Path
 
 import nbformat
@@ -21,7 +28,13 @@ import pytest
 from notebook_runner import run_notebook  # tests/ is on sys.path (tests/conftest.py's folder)
 
 from lab.__main__ import main
-from lab.grading.release import EXERCISES_DIR, release, release_notebook, student_source
+from lab.grading.release import (
+    EXERCISES_DIR,
+    release,
+    release_notebook,
+    release_solutions,
+    student_source,
+)
 
 ROOT = Path(__file__).resolve().parent.parent.parent
 INSTRUCTOR = sorted((ROOT / "notebooks" / "exercises").glob("*.ipynb"))
@@ -66,9 +79,66 @@ def code_cells(nb):
     return [(k, c) for k, c in enumerate(nb.cells) if c.cell_type == "code"]
 
 
+def tags(cell) -> list[str]:
+    return list(cell.get("metadata", {}).get("tags", []))
+
+
+def is_solution_cell(cell) -> bool:
+    """A cell only the after-deadline version holds (ex6's 풀이 보기), by its tag."""
+    return "solution" in tags(cell)
+
+
+def reveals(nb) -> list[int]:
+    """Indices of the code cells right after a markdown cell tagged ``predict``."""
+    return [k + 1 for k, c in enumerate(nb.cells[:-1])
+            if "predict" in tags(c) and nb.cells[k + 1].cell_type == "code"]
+
+
+_ANSWER_LINE = re.compile(r"^\s*#\s*답\s*:")
+
+
+def answer_comment(source: str) -> tuple[list[str], str]:
+    """(the answer's comment lines, the rest) of an instructor reveal: the opening comment lines
+    from a ``# 답:`` line to the first line that is not a comment."""
+    lines = source.split("\n")
+    if not _ANSWER_LINE.match(lines[0]):
+        return [], source
+    end = next((k for k, line in enumerate(lines) if not line.lstrip().startswith("#")),
+               len(lines))
+    return lines[:end], "\n".join(lines[end:]).lstrip("\n")
+
+
+def names(source: str) -> set[str]:
+    """The NAME tokens of a code cell (identifiers; comments and strings are not names)."""
+    masked = "\n".join("" if re.match(r"^\s*[%!]", line) else line for line in source.split("\n"))
+    return {t.string for t in tokenize.generate_tokens(io.StringIO(masked).readline)
+            if t.type == tokenize.NAME}
+
+
+def solution_only_names(nb) -> set[str]:
+    """Names that appear only in the instructor notebook's solutions (the lines of its solution
+    blocks and its solution cells), nowhere else in its code; keywords and builtins aside."""
+    in_solutions, elsewhere = set(), set()
+    for _, cell in code_cells(nb):
+        if is_solution_cell(cell):
+            in_solutions |= names(cell.source)
+            continue
+        lines = cell.source.split("\n")
+        inside = set()
+        for first, last, _ in solution_blocks(cell.source):
+            inside |= set(range(first, last + 1))
+        in_solutions |= names("\n".join(line.strip() for k, line in enumerate(lines)
+                                        if k in inside and "SOLUTION" not in line))
+        elsewhere |= names("\n".join(line for k, line in enumerate(lines) if k not in inside))
+    return in_solutions - elsewhere - set(keyword.kwlist) - set(dir(builtins))
+
+
 def top_level_functions(nb) -> dict[str, ast.FunctionDef]:
+    """The top-level functions of the notebook's code cells, its solution cells aside."""
     functions = {}
     for _, cell in code_cells(nb):
+        if is_solution_cell(cell):
+            continue
         for node in ast.parse(cell.source).body:
             if isinstance(node, ast.FunctionDef):
                 functions[node.name] = node
@@ -148,15 +218,31 @@ def test_every_graded_function_is_still_defined_and_raises_not_implemented(name,
 @pytest.mark.parametrize("name", GRADED)
 def test_other_cells_are_byte_identical_and_solution_cells_differ_only_in_the_blocks(
         name, released):
+    """Oracle: the instructor notebook, read here. The student version is the instructor's
+    cells less its solution cells, each reveal followed by one folded answer cell; a reveal
+    is the instructor's source less its opening answer comment, under a title line, its input
+    hidden; every other cell is byte-identical, except for the solution blocks."""
     instructor, student = read(EXERCISES_DIR / name), read(released[name])
-    assert len(instructor.cells) == len(student.cells)
+    kept = [c for c in instructor.cells if not is_solution_cell(c)]
+    shown = [c for c in student.cells if "answer" not in tags(c)]
+    assert len(kept) == len(shown)
+    assert len(student.cells) - len(shown) == len(reveals(instructor))  # one answer per reveal
     assert (student.nbformat, student.nbformat_minor) == (instructor.nbformat,
                                                           instructor.nbformat_minor)
     # stored clean (kernelspec, language_info), plus the exercise the notebook is for
     assert student.metadata == {**instructor.metadata,
                                 "kinematics_lab": {"exercise": GRADED[name][0]}}
+    revealing = {id(instructor.cells[k]) for k in reveals(instructor)}
     changed = 0
-    for k, (a, b) in enumerate(zip(instructor.cells, student.cells, strict=True)):
+    for k, (a, b) in enumerate(zip(kept, shown, strict=True)):
+        if id(a) in revealing:
+            lines, rest = answer_comment(a.source)
+            assert lines, f"{name}: cell {k}: the reveal opens without its answer comment"
+            title, body = b.source.split("\n", 1)
+            assert title.startswith("#@title ") and body == rest, f"{name}: cell {k}"
+            assert b.metadata["jupyter"]["source_hidden"] is True
+            assert b.metadata["cellView"] == "form"
+            continue
         blocks = solution_blocks(a.source) if a.cell_type == "code" else []
         if not blocks:
             assert cell_json(a) == cell_json(b), f"{name}: cell {k} changed"
@@ -193,7 +279,7 @@ def _with_outputs(nb):
     for n, cell in enumerate(nb.cells):
         cell.metadata["execution"] = {"iopub.status.busy": "2024-01-01T00:00:00.000Z"}
         cell.metadata["scrolled"] = True
-        cell.metadata["tags"] = ["keep-me"]
+        cell.metadata["tags"] = [*cell.metadata.get("tags", []), "keep-me"]
         if cell.cell_type == "code":
             cell.execution_count = n + 1
             cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text="a solution\n"),
@@ -213,7 +299,10 @@ def test_outputs_execution_counts_and_run_metadata_are_stripped(tmp_path):
     # widgets and vscode gone; the exercise recorded
     assert student.metadata == {**expected.metadata, "kinematics_lab": {"exercise": 1}}
     for cell in student.cells:
-        assert cell.metadata == {"tags": ["keep-me"]}
+        if "answer" in tags(cell):  # the folded answer after a reveal: made by the release
+            continue
+        assert "keep-me" in tags(cell)  # the cells' own metadata stays, the run's goes
+        assert not {"execution", "scrolled", "ExecuteTime", "collapsed"} & set(cell.metadata)
         if cell.cell_type == "code":
             assert cell.outputs == [] and cell.execution_count is None
     # the stored instructor notebook has no outputs, so its student version is the same
@@ -528,3 +617,131 @@ def test_the_student_version_asks_for_thought_with_hints_on_demand(name, release
     assert style.predict_prompts(nb) and not style.malformed_predict_cells(nb)
     questions = style.question_cells(nb)
     assert questions and "<summary>답 보기</summary>" in nb.cells[questions[-1]].source
+
+
+# --- no answers before the student acts (issue 15, item 2) ----------------------------------
+
+#: The lab's table extraction: a call of either gives ex6's answer tables.
+EXTRACTION = {"extract", "chain_from_model"}
+
+
+def extraction_calls(source: str) -> list[str]:
+    """The calls of EXTRACTION (as a name or an attribute) and imports of lab.extract in a
+    code cell, by ``ast``."""
+    masked = "\n".join("" if re.match(r"^\s*[%!]", line) else line for line in source.split("\n"))
+    found = []
+    for node in ast.walk(ast.parse(masked)):
+        if isinstance(node, ast.Call):
+            func = node.func
+            name = func.id if isinstance(func, ast.Name) else getattr(func, "attr", None)
+            if name in EXTRACTION:
+                found.append(ast.unparse(node))
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("lab.extract"):
+            found.append(ast.unparse(node))
+        elif isinstance(node, ast.Import) and any(a.name.startswith("lab.extract")
+                                                  for a in node.names):
+            found.append(ast.unparse(node))
+    return found
+
+
+def answers_left(nb, forbidden: set[str]) -> list[str]:
+    """What a student would see that gives an answer away: in every code cell, a line that is
+    an answer comment (``# 답``), a call of the lab's extraction, a solution-only name."""
+    found = []
+    for k, cell in code_cells(nb):
+        found += [f"cell {k}: {line.strip()}" for line in cell.source.split("\n")
+                  if re.match(r"^\s*#\s*답", line)]
+        found += [f"cell {k}: {call}" for call in extraction_calls(cell.source)]
+        found += [f"cell {k}: name {n}" for n in sorted(names(cell.source) & forbidden)]
+    return found
+
+
+def test_the_instructor_notebooks_hold_the_answers_the_test_looks_for():
+    """Oracle: the instructor notebooks themselves: 17 reveals open with an answer comment
+    (ex1 3, ex2 4, ex3 2, ex4 2, ex5 3, ex6 3), ex6's solution cell calls chain_from_model, and
+    every notebook has solution-only names; so the walks below have something to find."""
+    counts = {}
+    for name in GRADED:
+        nb = read(EXERCISES_DIR / name)
+        counts[name] = sum(bool(answer_comment(nb.cells[k].source)[0]) for k in reveals(nb))
+        assert solution_only_names(nb), name
+        assert answers_left(nb, solution_only_names(nb)), name
+    assert list(counts.values()) == [3, 4, 2, 2, 3, 3]
+    ex6 = read(EXERCISES_DIR / "ex6_frame_assignment.ipynb")
+    assert any(extraction_calls(c.source) for _, c in code_cells(ex6) if is_solution_cell(c))
+    assert {"chain_from_model", "reveal_dh_parameters"} <= solution_only_names(ex6)
+
+
+@pytest.mark.parametrize("name", GRADED)
+def test_no_released_code_cell_gives_an_answer_away(name, released):
+    """Oracle: ``tokenize`` and ``ast`` on every code cell of the released student notebook: no
+    ``# 답`` line, no call of extract/chain_from_model (or import of lab.extract), no name that
+    only the instructor's solutions use (solution blocks and solution cells, read here)."""
+    forbidden = solution_only_names(read(EXERCISES_DIR / name))
+    assert not answers_left(read(released[name]), forbidden)
+
+
+@pytest.mark.parametrize("name", GRADED)
+def test_each_reveal_is_folded_and_its_answer_follows_it_folded(name, released):
+    """Oracle: the instructor's answer comments, read here with a regex. In the student
+    version each predict prompt is followed by its reveal, input hidden (JupyterLab's
+    source_hidden, Colab's form view), then by a markdown cell whose only content is a
+    ``<details>`` block holding that answer's words; no answer cell anywhere else."""
+    instructor, student = read(EXERCISES_DIR / name), read(released[name])
+    expected = [answer_comment(instructor.cells[k].source)[0] for k in reveals(instructor)]
+    got = []
+    for k in reveals(student):
+        reveal, answer = student.cells[k], student.cells[k + 1]
+        assert reveal.metadata["jupyter"]["source_hidden"] is True
+        assert reveal.metadata["cellView"] == "form" and reveal.source.startswith("#@title ")
+        assert answer.cell_type == "markdown" and "answer" in tags(answer)
+        text = answer.source.strip()
+        assert text.startswith("<details><summary>") and text.endswith("</details>")
+        assert text.count("<details>") == 1
+        got.append(text)
+    assert len(got) == len(expected) == sum("answer" in tags(c) for c in student.cells)
+    for lines, text in zip(expected, got, strict=True):
+        words = " ".join(re.sub(r"^\s*#\s*(답\s*:)?", "", line) for line in lines).split()
+        assert words and all(w in text for w in words), (words, text)
+
+
+def test_an_answer_comment_outside_a_reveal_is_refused(tmp_path):
+    """Oracle: the rule that no answer comment reaches a student: a ``# 답:`` line in a code
+    cell that is no reveal is a ValueError naming the notebook and the cell, nothing written;
+    the same line opening a reveal (the cell after a predict prompt) is moved after it."""
+    src = _notebook_with(tmp_path, GOOD, "x = 1\n# 답: 42\n")
+    with pytest.raises(ValueError, match=r"broken\.ipynb, cell 2: line 2 is an answer comment"):
+        release(tmp_path / "out", src_dir=src)
+    assert not (tmp_path / "out").exists()
+    nb = read(src / "broken.ipynb")
+    nb.cells.insert(2, nbformat.v4.new_markdown_cell("**예측해 보세요.** x?",
+                                                     metadata={"tags": ["predict"]}))
+    nb.cells[3].source = "# 답: 42 입니다.\n# 정말로.\n\nprint(42)"
+    nbformat.write(nb, src / "broken.ipynb")
+    (path,) = release(tmp_path / "out", src_dir=src)
+    student = read(path)
+    assert student.cells[3].source.split("\n", 1)[1] == "print(42)"
+    assert "42 입니다.\n정말로." in student.cells[4].source
+
+
+def test_the_solutions_release_keeps_solutions_answers_and_solution_cells(tmp_path, capsys):
+    """Oracle: the instructor notebooks, read here: ``release --solutions DIR`` writes each
+    one's cells byte for byte (sources, metadata; outputs stripped), so every answer comment,
+    ex6's call of chain_from_model and every solution-only name are there; the notebook
+    records its exercise; the rules page comes along."""
+    assert main(["release", "--solutions", str(tmp_path / "after")]) == 0
+    printed = capsys.readouterr().out.split()
+    written = release_solutions(tmp_path / "again")
+    assert [Path(p).name for p in printed] == [p.name for p in written] == [*GRADED, RULES]
+    for name, (exercise, _) in GRADED.items():
+        instructor, after = read(EXERCISES_DIR / name), read(tmp_path / "after" / name)
+        assert [cell_json(c) for c in after.cells] == [cell_json(c) for c in instructor.cells]
+        assert after.metadata["kinematics_lab"] == {"exercise": exercise}
+        left = answers_left(after, solution_only_names(instructor))
+        assert len([x for x in left if "답" in x]) == len(reveals(instructor))
+        assert solution_only_names(instructor) <= set().union(
+            *(names(c.source) for _, c in code_cells(after)))
+    ex6 = read(tmp_path / "after" / "ex6_frame_assignment.ipynb")
+    assert any(extraction_calls(c.source) for _, c in code_cells(ex6))
+    with pytest.raises(ValueError, match="refusing to write the solution versions"):
+        release_solutions(EXERCISES_DIR / "inside")

@@ -151,7 +151,7 @@ def test_euler_zxz_from_matrix(student, cases):
     _check_from_matrix(student, cases, "zxz", q, "checks_ex2.label.angles")
 
 
-@pytest.mark.title(ko="euler_zxz_from_matrix: 짐벌 락(ϑ = 0, π)에서")
+@pytest.mark.title(ko="euler_zxz_from_matrix: 짐벌 잠김(ϑ = 0, π)에서")
 @pytest.mark.points(2)
 def test_euler_zxz_from_matrix_singular(student, cases):
     """euler_zxz_from_matrix at gimbal lock (ϑ = 0 and ϑ = π).
@@ -179,7 +179,7 @@ def test_cardan_xyz_from_matrix(student, cases):
     _check_from_matrix(student, cases, "xyz", q, "checks_ex2.label.angles")
 
 
-@pytest.mark.title(ko="cardan_xyz_from_matrix: 짐벌 락(β = ±π/2)에서")
+@pytest.mark.title(ko="cardan_xyz_from_matrix: 짐벌 잠김(β = ±π/2)에서")
 @pytest.mark.points(1)
 def test_cardan_xyz_from_matrix_singular(student, cases):
     """cardan_xyz_from_matrix at gimbal lock (β = ±π/2).
@@ -216,7 +216,7 @@ def _check_rates(student, cases, which: str, configurations, omegas) -> None:
                     mistake=None if ok else diagnose(func, (angles, omega), got, rates))
 
 
-@pytest.mark.title(ko="euler_zxz_rates: MuJoCo의 물체 좌표계 야코비안이 변화율을 ω_K로 되돌린다")
+@pytest.mark.title(ko="euler_zxz_rates: MuJoCo의 물체 좌표계 자코비안이 변화율을 ω_K로 되돌린다")
 @pytest.mark.points(3)
 def test_euler_zxz_rates(student, cases):
     """euler_zxz_rates: MuJoCo's body Jacobian maps the rates back to ω_K.
@@ -232,7 +232,7 @@ def test_euler_zxz_rates(student, cases):
     _check_rates(student, cases, "zxz", q, omegas)
 
 
-@pytest.mark.title(ko="cardan_xyz_rates: MuJoCo의 물체 좌표계 야코비안이 변화율을 ω_K로 되돌린다")
+@pytest.mark.title(ko="cardan_xyz_rates: MuJoCo의 물체 좌표계 자코비안이 변화율을 ω_K로 되돌린다")
 @pytest.mark.points(2)
 def test_cardan_xyz_rates(student, cases):
     """cardan_xyz_rates: MuJoCo's body Jacobian of the X-Y-Z gimbal maps the rates back to ω_K.
@@ -307,7 +307,7 @@ def test_euler_zxz_rates_singular(student, cases):
     _check_raises(student, cases, "zxz", SINGULAR, REGULAR)
 
 
-@pytest.mark.title(ko="cardan_xyz_rates: cos β = 0(β = ±π/2, 짐벌 락)에서 ValueError를 낸다")
+@pytest.mark.title(ko="cardan_xyz_rates: cos β = 0(β = ±π/2, 짐벌 잠김)에서 ValueError를 낸다")
 @pytest.mark.points(1)
 def test_cardan_xyz_rates_singular(student, cases):
     """cardan_xyz_rates raises ValueError at cos β = 0 (β = ±π/2, gimbal lock).

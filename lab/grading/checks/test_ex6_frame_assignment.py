@@ -12,7 +12,7 @@ Cases: one value case per frame B_2 … B_n (B_1 is right for any first row), ke
 joint's axis line, passing when that frame and all before it are right; a lone pass earns
 nothing, so a table whose z_2 alone is right scores 0. The feedback names the first wrong frame
 and the diagnosed mistake (:mod:`lab.grading.diagnose`, from lab.assignment's candidate
-corrections) with the row as received and a corrected one.
+corrections) with the row to fix as received (never a corrected row).
 
 Hidden robots: an instructor's check in ``--hidden-dir`` calls the same helper with a model
 path through a local helper with a ``func`` parameter, as ``_grade`` here (see
@@ -45,7 +45,7 @@ def test_scara_dh_table(student, cases):
     _grade(student, cases, "scara_dh_table", "scara")
 
 
-@pytest.mark.title(ko="stanford_dh_table()이 Stanford 팔의 모든 좌표계를 관절 축 위에 놓는다")
+@pytest.mark.title(ko="stanford_dh_table()이 스탠퍼드 팔의 모든 좌표계를 관절 축 위에 놓는다")
 @pytest.mark.points(4)
 def test_stanford_dh_table(student, cases):
     """stanford_dh_table() places every frame on the Stanford arm's joint axes.

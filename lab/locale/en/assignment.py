@@ -35,8 +35,8 @@ MESSAGES = {
     "assignment.mistake": "{reason}.",
     "assignment.first_wrong": "B_{k} is the first wrong frame (B_1 … B_{prev} are right; "
                               "tolerance {tol} on positions and directions).",
-    "assignment.row": " Row {r} (α_{prev}, a_{prev}, d_{r}, θ_{r}): yours is {yours}, a "
-                      "correct one {right}.",
+    "assignment.row": " The row to fix is row {r} (α_{prev}, a_{prev}, d_{r}, θ_{r}): yours is "
+                      "{yours}.",
     "assignment.after": "B_{k} comes after the first wrong frame, B_{first}.",
     # ---- a table that cannot be checked (ValueError)
     "assignment.rows.not_sequence": "rows must be a sequence of {n} rows (alpha_prev, a_prev, "

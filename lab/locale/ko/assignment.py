@@ -17,29 +17,29 @@ MESSAGES = {
     "assignment.a_sign": "a_{prev}의 부호가 틀렸습니다({k}행): a_{prev}의 값은 z_{prev}에서 "
                          "z_{k}까지 x_{prev} 방향으로 잰 거리입니다",
     "assignment.swapped_a_d": "{k}행에서 a와 d가 바뀌었습니다: a_{prev}의 방향은 x_{prev}(공통 "
-                              "법선), d_{k}의 방향은 z_{k}입니다",
-    "assignment.theta_offset": "x_{prev}의 방향이 z_{prev}, z_{k}의 공통 법선과 다릅니다: "
+                              "수선), d_{k}의 방향은 z_{k}입니다",
+    "assignment.theta_offset": "x_{prev}의 방향이 z_{prev}, z_{k}의 공통 수선과 다릅니다: "
                                "θ_{prev}에 {offset}만큼 더해야 합니다({prev}행의 θ 오프셋이 "
                                "빠졌나요?)",
     "assignment.a_off": "a_{prev}의 값이 틀렸습니다({k}행): z_{prev}에서 z_{k}까지 x_{prev} "
                         "방향으로 잰 거리는 {right} m입니다(표의 값은 {given} m)",
     "assignment.d_off": "d_{prev}의 값이 {delta} m만큼 어긋났습니다({prev}행): 원점 O_{prev}의 "
-                        "위치는 z_{prev}, z_{k}의 공통 법선과 z_{prev}의 교점이어야 합니다",
+                        "위치는 z_{prev}, z_{k}의 공통 수선과 z_{prev}의 교점이어야 합니다",
     "assignment.not_parallel": "z_{k}의 위치가 관절 {k}의 축 위에 있지 않습니다: 축과 평행하지 "
                                "않고 {angle}° 벌어져 있습니다(α_{prev}의 값을 확인하세요)",
     "assignment.parallel_offset": "z_{k}의 위치가 관절 {k}의 축 위에 있지 않습니다: 축과 "
                                   "평행하지만 {distance} m 떨어져 있습니다(a_{prev} 또는 "
                                   "d_{prev}의 값을 확인하세요)",
     "assignment.not_rigid": "B_{k}의 좌표계가 링크 {k}에 고정되어 함께 움직이지 않습니다: "
-                            "x_{k}의 방향이 공통 법선과 다릅니다",
+                            "x_{k}의 방향이 공통 수선과 다릅니다",
     # ---- grade_table's cases (exercise 6 and hidden robots)
     "assignment.input": "{func}(): 관절 {k}의 축 위의 좌표계 B_{k}",
     "assignment.unusable": "DH 표를 검사할 수 없습니다: {error}",
     "assignment.mistake": "{reason}.",
     "assignment.first_wrong": "처음으로 틀린 좌표계는 B_{k}입니다(B_1 … B_{prev}는 맞음; "
                               "위치와 방향의 허용 오차 {tol}).",
-    "assignment.row": " {r}행 (α_{prev}, a_{prev}, d_{r}, θ_{r}): 제출한 행은 {yours}, 올바른 "
-                      "행의 한 예는 {right}입니다.",
+    "assignment.row": " 고칠 곳은 {r}행 (α_{prev}, a_{prev}, d_{r}, θ_{r})입니다: 제출한 행은 "
+                      "{yours}입니다.",
     "assignment.after": "B_{k}: 처음으로 틀린 좌표계 B_{first}보다 뒤에 있습니다.",
     # ---- a table that cannot be checked (ValueError)
     "assignment.rows.not_sequence": "DH 표는 (alpha_prev, a_prev, d, theta) 행 {n}개의 "
