@@ -284,14 +284,16 @@ def _cmd_release(args) -> int:
     from pathlib import Path
 
     try:
-        from lab.grading.release import pack, release
+        from lab.grading.release import pack, release, release_solutions
     except ModuleNotFoundError as exc:
         raise _missing_extra("release", exc) from None
 
     if args.zip and args.pack is None:
         raise _BadInput("--zip writes the student pack as a zip: give it with --pack [DIR]")
     try:
-        if args.pack is None:
+        if args.solutions is not None:
+            paths = release_solutions(args.solutions, src_dir=args.src)
+        elif args.pack is None:
             paths = release(args.out, src_dir=args.src)
         else:
             folder = Path(args.pack).resolve()
@@ -461,6 +463,10 @@ def build_parser() -> argparse.ArgumentParser:
                        "the lab's wheel (built from this checkout) and a Korean README; every "
                        "notebook's first cell installs the wheel when lab is missing (default "
                        "DIR: student-pack/)")
+    where.add_argument("--solutions", metavar="DIR",
+                       help="write the after-deadline versions instead, for instructors to hand "
+                       "out later: the instructor notebooks with their solutions, answers and "
+                       "solution cells, outputs stripped")
     p.add_argument("--zip", action="store_true",
                    help="with --pack: also write the pack as DIR.zip")
     p.add_argument("--src", metavar="DIR",
