@@ -161,6 +161,8 @@ class _Batch:
     def fill(self, q: np.ndarray, J: np.ndarray) -> None:
         """J[:, :, m] = the Jacobian at q[m], for q (N, n) and J (6, n, N)."""
         n, B = self.n, min(_BLOCK, q.shape[0])
+        if B == 0:
+            return
         self.scratch = {name: np.empty((*shape, B)) for name, shape in (
             ("angle", (n,)), ("c", (n,)), ("s", (n,)), ("d", (n,)), ("Z", (3, n)), ("O", (3, n)),
             ("R", (3, n)), ("frames", (2, 4, 3)), ("end", (4, 3)), ("v", (3,)), ("tmp", (3,)),

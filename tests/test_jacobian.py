@@ -200,6 +200,8 @@ def test_batches_and_shapes():
     assert np.all(J3[..., 3:] == 0.0) and np.any(J3[..., :3] != 0.0)
     assert np.all(geometric_jacobian(chain, q, "B0") == 0.0)
     np.testing.assert_array_equal(geometric_jacobian(chain, q, "flange"), J)
+    assert geometric_jacobian(chain, np.zeros((0, chain.n))).shape == (0, 6, chain.n)
+    assert geometric_jacobian(chain, np.zeros((3, 0, chain.n))).shape == (3, 0, 6, chain.n)
 
 
 def test_manipulability_is_the_root_of_det_j_jt():
