@@ -248,7 +248,8 @@ def _axpy(y, a, x, out, tmp) -> None:
 
 
 def _rotate(u, w, c, s, out_u, out_w, tmp) -> None:
-    """out_u = c u + s w, out_w = c w − s u, for (3, N) columns and (N,) rows c, s."""
+    """out_u = c u + s w, out_w = c w − s u, for (3, N) columns and (N,) rows (or numbers)
+    c, s."""
     np.multiply(u, c, out=out_u)
     np.multiply(w, s, out=tmp)
     np.add(out_u, tmp, out=out_u)
@@ -276,12 +277,7 @@ def _turn_x(u, w, ca, sa, out_u, out_w, tmp) -> None:
         _signed_copy(w, sa > 0, out_u)
         _signed_copy(u, sa < 0, out_w)
         return
-    np.multiply(u, ca, out=out_u)
-    np.multiply(w, sa, out=tmp)
-    np.add(out_u, tmp, out=out_u)
-    np.multiply(w, ca, out=out_w)
-    np.multiply(u, sa, out=tmp)
-    np.subtract(out_w, tmp, out=out_w)
+    _rotate(u, w, ca, sa, out_u, out_w, tmp)
 
 
 def _rrr_args(q, l, l3):
