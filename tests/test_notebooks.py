@@ -70,6 +70,8 @@ def test_the_exercise_notebooks_exist():
         "ex4_dh.ipynb",
         "ex5_rrr.ipynb",
         "ex6_frame_assignment.ipynb",
+        "ex7_jacobian.ipynb",
+        "ex8_ik.ipynb",
     ]
 
 

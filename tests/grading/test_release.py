@@ -50,6 +50,8 @@ GRADED = {
     "ex5_rrr.ipynb": (5, ["rrr_dh_table", "rrr_frames", "rrr_tool_point"]),
     "ex6_frame_assignment.ipynb": (6, ["scara_dh_table", "stanford_dh_table",
                                        "puma560_dh_table"]),
+    "ex7_jacobian.ipynb": (7, ["rrr_jacobian", "geometric_jacobian_from_table"]),
+    "ex8_ik.ipynb": (8, ["rrr_ik_all", "dls_step"]),
 }
 
 #: The exercises' shared rules page, which release copies beside the notebooks.
@@ -666,7 +668,7 @@ def test_the_instructor_notebooks_hold_the_answers_the_test_looks_for():
         counts[name] = sum(bool(answer_comment(nb.cells[k].source)[0]) for k in reveals(nb))
         assert solution_only_names(nb), name
         assert answers_left(nb, solution_only_names(nb)), name
-    assert list(counts.values()) == [3, 4, 2, 2, 3, 3]
+    assert list(counts.values()) == [3, 4, 2, 2, 3, 3, 0, 0]  # ex7, ex8: no answer comment
     ex6 = read(EXERCISES_DIR / "ex6_frame_assignment.ipynb")
     assert any(extraction_calls(c.source) for _, c in code_cells(ex6) if is_solution_cell(c))
     assert {"chain_from_model", "reveal_dh_parameters"} <= solution_only_names(ex6)

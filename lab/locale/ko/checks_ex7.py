@@ -5,8 +5,8 @@ lab.grading.diagnose_motion names, in Korean (the default); the same keys and fi
 
 MESSAGES = {
     "checks_ex7.z_previous": "열 i를 z_{{i-1}}과 o_{{i-1}}로 만들었습니다: 관절 i가 "
-                             "z_{{i-1}} 둘레로 도는 표준 DH의 번호 매기기입니다. 강의의 수정 "
-                             "DH에서는 관절 i가 B_i의 z축 z_i 둘레로 돌므로"
+                             "z_{{i-1}}을 중심으로 도는 표준 DH의 번호 매기기입니다. 강의의 "
+                             "수정 DH에서는 관절 i가 B_i의 z축 z_i를 중심으로 돌므로"
                              "(notebooks/errata.md#e6) 열 i는 "
                              "[z_i × (p − o_i); z_i]입니다",
     "checks_ex7.cross_reversed": "외적의 순서가 거꾸로입니다: (p − o_i) × z_i = −z_i × (p − o_i)"
