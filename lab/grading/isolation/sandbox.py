@@ -736,7 +736,6 @@ class _State:
             for pid in alive:
                 with contextlib.suppress(ProcessLookupError, PermissionError):
                     os.kill(pid, signal.SIGKILL)
-            reaped = 0
             for pid in list(known):
                 info = found.get(pid) or permissions.stat(pid)
                 if info is None:
@@ -744,11 +743,10 @@ class _State:
                 elif info[1] == me:
                     with contextlib.suppress(ChildProcessError):
                         if os.waitpid(pid, os.WNOHANG)[0]:
-                            reaped += 1
                             known.discard(pid)
-            if not alive and not reaped:
-                return
-            if time.monotonic() > deadline:
+            # done when nothing of the sandbox is left, not even a zombie to reap (a process
+            # killed just now may be re-parented here a moment later)
+            if not known or time.monotonic() > deadline:
                 return
             time.sleep(0.002)
 
