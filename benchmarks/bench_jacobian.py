@@ -6,7 +6,10 @@ configuration:
 
 - lab: ``geometric_jacobian(chain, Q)``, vectorized over the batch;
 - MuJoCo: for each configuration, set ``qpos``, call ``mj_kinematics``, ``mj_comPos`` (which
-  ``mj_jacSite`` needs) and ``mj_jacSite`` into a preallocated (N, 6, nv) buffer.
+  ``mj_jacSite`` needs) and ``mj_jacSite`` into an (N, 6, nv) array.
+
+Each side returns a new array per run, as a function that returns the Jacobians does (the first
+touch of tens of megabytes costs ~20 ms on this VM, for both).
 
 Before timing, the two results are checked to agree to 1e-12, so the ratio compares equal work.
 The two sides alternate and each timing is the best of several repetitions (this machine is
@@ -47,22 +50,23 @@ def bench_jacobian(name: str, n_configs: int, repeat: int, rng) -> float:
     site = chain.tool_name if chain.tool is not None else f"B{chain.n}"
     site_id = sim.site_names.index(site)
     Q = robots.random_q(chain, n_configs, rng)
-    mj_out = np.zeros((n_configs, 6, model.nv))
-    lab_out = []
+    results = {}
 
     def lab_run():
-        lab_out[:] = [geometric_jacobian(chain, Q)]
+        results["lab"] = geometric_jacobian(chain, Q)
 
     def mj_run():
+        out = np.empty((n_configs, 6, model.nv))
         for k in range(n_configs):
             data.qpos[:] = Q[k]
             mujoco.mj_kinematics(model, data)
             mujoco.mj_comPos(model, data)
-            mujoco.mj_jacSite(model, data, mj_out[k, :3], mj_out[k, 3:], site_id)
+            mujoco.mj_jacSite(model, data, out[k, :3], out[k, 3:], site_id)
+        results["mj"] = out
 
     lab_run()
     mj_run()
-    err = float(np.max(np.abs(lab_out[0] - mj_out)))
+    err = float(np.max(np.abs(results["lab"] - results["mj"])))
     assert err <= 1e-12, f"{name}: the lab and MuJoCo disagree by {err:.3g}"
     t_lab, t_mj = best_of([lab_run, mj_run], repeat)
     ratio = t_mj / t_lab
