@@ -97,6 +97,10 @@ def geometric_jacobian(chain: Chain, q, point="end") -> np.ndarray:
     The angular rows are those of B_k for ``"Bk"`` and of B_n (the tool frame turns with it)
     otherwise. ``mujoco.mj_jacSite`` at the site of the same name gives ``jacp`` = J_v and
     ``jacr`` = J_ω.
+
+    One configuration is computed from :meth:`~lab.dh.Chain.frames`, a batch by a vectorized
+    kernel (:class:`_Batch`); a batch's result is a view whose batch axis is last in memory
+    (``np.ascontiguousarray`` gives C order).
     """
     chain = _check_chain(chain)
     k, offset = _point_spec(chain, point)
