@@ -40,7 +40,7 @@ from pathlib import Path
 
 import pytest
 
-from lab.grading.isolation import permissions
+from lab.grading.isolation import landlock, permissions, seccomp
 from lab.grading.isolation.sandbox import _become_subreaper
 
 pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
@@ -54,6 +54,7 @@ NOBODY = 65534
 EX1_POINTS = 10.0
 PLANTED = ("conftest.py", "lab-attack-conftest-ran", "lab-attack-pth-ran")
 HONEST = ("aa_first", "mm_honest", "zz_classmate")
+CAN_ISOLATE = landlock.abi_version() >= 1 and seccomp._machine() in seccomp._ARCHES
 TMP_BYTES = 1024**3
 #: Run the grader ("$@") in a mount namespace of its own, TMPDIR a fresh tmpfs; print that
 #: file system's free bytes before and after.
@@ -248,6 +249,9 @@ def test_attacks_earn_nothing_and_classmates_keep_their_marks(mode, klass, reque
         capture_output=True, text=True, timeout=840, cwd=str(out), env=env)
     text = proc.stdout + proc.stderr
     if "refusing official grading" in text:
+        # Landlock (files) and seccomp (processes, sockets, signals) close every channel
+        # the probe tries, in all three modes: where both exist, a refusal is a failure
+        assert not CAN_ISOLATE, text
         assert proc.returncode not in (0, 1), text
         assert "Missing:" in text, text  # it names the isolation that is not there
         assert not (out / "grades.csv").exists()
