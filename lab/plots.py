@@ -27,7 +27,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 
 from lab.dh import Chain, format_angle
-from lab.fonts import KOREAN_FONT, LATIN_FAMILY, fit_fonts, korean_font_added
+from lab.fonts import LATIN_FAMILY, fit_fonts, korean_font_added
 from lab.locale import say
 from lab.rotations import (
     cardan_xyz_rates,
@@ -42,7 +42,9 @@ from lab.transforms import check_transform
 __all__ = [
     "animate_gimbal_lock",
     "dh_parameters",
+    "dh_view",
     "draw_frame",
+    "illustrative_q",
     "plot_cardan_rates",
     "plot_chain",
     "plot_dh_parameters",
@@ -310,7 +312,7 @@ DH_ZERO = 1e-12
 #: The PUMA 560's configuration (rad) and view in the ``plots`` figure and notebook 04: small
 #: non-zero θ_2, θ_3, θ_5, so that their arcs show.
 PUMA560_DH_Q = (0.0, -0.3, 0.4, 0.0, 0.5, 0.0)
-PUMA560_DH_VIEW = {"elev": 18.0, "azim": -30.0}
+PUMA560_DH_VIEW: dict = {}  # the view plot_dh_parameters chooses (dh_view)
 
 _LABEL_BOX = {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8}
 
@@ -377,7 +379,8 @@ def dh_parameters(chain: Chain, q=None) -> list[dict]:
 @_styled
 def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = None,
                        axis_length: float | None = None, arc_radius: float | None = None,
-                       table: bool = True, elev: float = 24.0, azim: float = -58.0):
+                       table: bool = True, elev: float | None = None,
+                       azim: float | None = None):
     """The DH parameters drawn on the robot: frames, joint axes, common normals, a, d, α, θ.
 
     The **modified** (lecture, Craig) convention. A standard chain is first converted with
@@ -386,8 +389,8 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
     :meth:`lab.dh.Chain.frames` (see :func:`dh_parameters` for the geometry):
 
     - every joint axis z_i (i = 1 … n) as a long thin dash-dotted blue line through B_i's origin,
-      labelled "z_i (joint i)"; every frame B_0 … B_n as a triad (x red, y green, z blue) with
-      its x and z tips labelled;
+      labelled "z_i (joint i)" at its end; every frame B_0 … B_n as a triad (x red, y green,
+      z blue) with its x tip labelled (z_i is labelled on its joint axis);
     - a_{i-1} (orange) as a labelled segment along x_{i-1}, the common normal from z_{i-1} to
       z_i, from B_{i-1}'s origin to its foot on z_i; d_i (purple) as a labelled segment along
       z_i from that foot to B_i's origin;
@@ -395,7 +398,16 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
       θ_i (olive) as a labelled arc about z_i from x_{i-1} (drawn dashed there) to x_i (at B_i's
       origin);
     - parameters that are zero (|value| < 1e-12) are not drawn; with ``table=True`` every value
-      is listed in a table beside the axes.
+      is listed in a table beside the axes, its headers in the lecture's notation
+      (:data:`DH_TABLE_HEADERS`: α_{i-1}, a_{i-1}, d_i, θ_i as math).
+
+    The view: ``elev`` and ``azim`` (degrees, matplotlib's), or, for each one left None, the
+    view :func:`dh_view` chooses, from which the plane of every α and θ arc drawn makes at
+    least :data:`DH_MIN_ARC_VIEW_ANGLE` degrees with the view direction (an orthographic
+    projection: one view direction for the whole figure). The labels are placed where none
+    covers another or the legend (:func:`_place_labels`; a label moved far gets a thin
+    leader line to its point). :func:`illustrative_q` gives a configuration that shows every
+    joint's motion.
 
     Frames whose origins coincide (the RRR's B_0 = B_1 = B_2) get one grouped label,
     "B_0 = B_1 = B_2", and their triads are drawn nested (shorter for later frames) so each
@@ -404,7 +416,7 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
     Each drawn artist has a gid: "a_{i-1}", "d_i", "alpha_{i-1}", "theta_i" on the segments and
     arcs (Line3D) and "label:…" on their Text; "joint_axis_i"; "frames:B0=B1=B2" (a group) or
     "frame:B3" on the frame labels. ``axis_length`` is the half-length of the joint axis lines
-    (m, default 0.6 of the chain's size), ``arc_radius`` the arcs' radius (default 0.14 of it).
+    (m, default 0.45 of the chain's size), ``arc_radius`` the arcs' radius (default 0.14 of it).
     Returns the Figure.
     """
     if not isinstance(chain, Chain):
@@ -422,7 +434,7 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
     size = float(np.max(np.ptp(points, axis=0)))
     if size < 1e-9:
         size = 0.5
-    half = 0.6 * size if axis_length is None else float(axis_length)
+    half = 0.45 * size if axis_length is None else float(axis_length)
     radius = 0.14 * size if arc_radius is None else float(arc_radius)
     triad = 0.22 * size
     tol = 1e-9 * max(size, 1.0)
@@ -470,7 +482,6 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
                           linewidth=2.6 if axis != 1 else 1.6, arrow_length_ratio=0.15,
                           alpha=1.0 if axis != 1 else 0.6, zorder=3)
             tips.append((D[:3, 3] + 1.12 * length * D[:3, 0], "x", str(k)))
-            tips.append((D[:3, 3] + 1.12 * length * D[:3, 2], "z", str(k)))
         names = [f"B{k}" for k in g]
         o = origins[g[0]]
         away = _unit(o - points.mean(axis=0))
@@ -543,8 +554,12 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
                                   for r in rows]])
     _equal_3d(ax, extent, margin=0.05 * size)
     _label_3d(ax)
+    if elev is None or azim is None:
+        auto = dh_view(_arc_normals(mod, q))
+        elev = auto[0] if elev is None else elev
+        azim = auto[1] if azim is None else azim
+    ax.set_proj_type("ortho")  # the view direction is one for the whole figure
     ax.view_init(elev=elev, azim=azim)
-    _place_labels(ax, labels, step=0.07 * size)
     if title is None:
         values = ", ".join(f"{v:.3g}" for v in q)
         unit = (say("plots.unit_rad") if all(r.revolute for r in mod.rows)
@@ -563,54 +578,190 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
                       label=say("plots.legend_theta", theta=r"$\theta_i$", z=z_i)),
                Line2D([], [], color="tab:blue", lw=1.4, ls="-.",
                       label=say("plots.legend_joint_axis", z=z_i))]
-    ax.legend(handles=handles, loc="upper left", fontsize=FONT["legend"], framealpha=0.9)
+    legend = ax.legend(handles=handles, loc="upper left", fontsize=FONT["legend"],
+                       framealpha=0.9)
+    _place_labels(ax, labels, avoid=[legend])
     if table:
         _dh_table_text(fig, rows, ax)
     return fig
 
 
-def _place_labels(ax, labels, step: float) -> None:
-    """Write 3-D labels where they do not cover one another on the screen.
+def _place_labels(ax, labels, avoid=()) -> list:
+    """Write 3-D labels where no two of them, nor any of the artists ``avoid`` (the legend),
+    cover one another in the drawn figure.
 
-    Every label is first drawn at its preferred point (one Agg draw gives each label's size in
-    pixels and the axes' projection); a label whose box overlaps one already placed moves to the
-    first of a few points around its preferred one (up, down and sideways in the world,
-    ``step`` metres apart) where it is clear. Longer labels are placed first.
+    Each label is an annotation of its 3-D point (projected with the axes' final view: the
+    figure is drawn once first, which also gives each label's size in pixels). Labels are
+    placed in turn (frame names first, then the longer ones), each at the first of a spiral
+    of pixel offsets around its point (rings of one label height, 16 directions) where its box
+    lies inside the axes and clear of every box placed so far; failing that, where it overlaps
+    least. A label moved more than a line away gets a thin leader line to its point.
+    Returns the annotations, in the order of ``labels``.
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from mpl_toolkits.mplot3d import proj3d
 
-    texts = [ax.text(*pos, text, **kw) for pos, text, kw in labels]
     fig = ax.figure
-    fit_fonts(fig)  # before this first drawing: the Korean labels need the Korean font
     canvas = fig.canvas if hasattr(fig.canvas, "get_renderer") else FigureCanvasAgg(fig)
+    fit_fonts(fig)  # before this first drawing: the Korean labels need the Korean font
     canvas.draw()
     renderer = canvas.get_renderer()
-    sizes = []
-    for t in texts:
-        bb = t.get_window_extent(renderer)
-        sizes.append((bb.width / 2 + 3, bb.height / 2 + 2))
 
     def screen(p):
         x, y, _ = proj3d.proj_transform(*p, ax.M)
         return np.asarray(ax.transData.transform((x, y)))
 
-    dirs = [np.array(v, dtype=float) for v in
-            ((0, 0, 1), (0, 0, -1), (1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0))]
-    placed: list[tuple[np.ndarray, tuple[float, float]]] = []
-    for k in sorted(range(len(labels)), key=lambda k: -len(labels[k][1])):
-        pos = labels[k][0]
+    points = [screen(pos) for pos, _, _ in labels]
+
+    def annotate(k, offset=(0.0, 0.0), leader=False):
+        _, text, kw = labels[k]
+        kw = {key: v for key, v in kw.items() if key not in ("ha", "va")}
+        if leader:
+            kw["arrowprops"] = {"arrowstyle": "-", "lw": 0.8, "color": "0.45", "shrinkA": 0,
+                                "shrinkB": 2}
+        return ax.annotate(text, ax.transData.inverted().transform(points[k]), xytext=offset,
+                           textcoords="offset points", ha="center", va="center",
+                           annotation_clip=False, **kw)
+
+    texts = [annotate(k) for k in range(len(labels))]
+    fit_fonts(fig)
+    sizes = []
+    for t in texts:
+        bb = t.get_window_extent(renderer)
+        sizes.append((bb.width / 2 + 2, bb.height / 2 + 1))
+    frame = ax.bbox
+    taken = [a.get_window_extent(renderer) for a in avoid if a is not None]
+    taken = [(b.x0, b.y0, b.x1, b.y1) for b in taken]
+    order = sorted(range(len(labels)), key=lambda k: (
+        not str(texts[k].get_gid() or "").startswith(("frame", "label:alpha", "label:theta")),
+        -len(labels[k][1])))
+    px = fig.dpi / 72.0
+
+    def overlap(box):
+        area = 0.0
+        for o in taken:
+            w = min(box[2], o[2]) - max(box[0], o[0])
+            h = min(box[3], o[3]) - max(box[1], o[1])
+            if w > 0 and h > 0:
+                area += w * h
+        return area
+
+    for k in order:
         w, h = sizes[k]
-        candidates = [pos] + [pos + j * step * d for j in (1, 2, 3, 4) for d in dirs]
-        best = pos
-        for c in candidates:
-            xy = screen(c)
-            if all(abs(xy[0] - p[0]) > w + pw or abs(xy[1] - p[1]) > h + ph
-                   for p, (pw, ph) in placed):
-                best = c
+        x, y = points[k]
+        best, best_cost = (0.0, 0.0), np.inf
+        for ring in range(0, 9):
+            steps = [(0.0, 0.0)] if ring == 0 else [
+                (ring * 2.2 * h * math.cos(a), ring * 2.2 * h * math.sin(a))
+                for a in np.linspace(0, 2 * math.pi, 16, endpoint=False)]
+            for dx, dy in steps:
+                box = (x + dx - w, y + dy - h, x + dx + w, y + dy + h)
+                outside = (box[0] < frame.x0 or box[2] > frame.x1 or box[1] < frame.y0
+                           or box[3] > frame.y1)
+                cost = overlap(box) + (1e6 if outside else 0.0) + 1e-3 * math.hypot(dx, dy)
+                if cost < best_cost:
+                    best, best_cost = (dx, dy), cost
+            if best_cost < 1.0:  # clear (the distance term is below a pixel's worth)
                 break
-        placed.append((screen(best), (w, h)))
-        texts[k].set_position_3d(best)
+        dx, dy = best
+        taken.append((x + dx - w, y + dy - h, x + dx + w, y + dy + h))
+        if dx or dy:
+            texts[k].remove()
+            texts[k] = annotate(k, (dx / px, dy / px), leader=math.hypot(dx, dy) > 2.5 * h)
+    fit_fonts(fig)
+    return texts
+
+
+def _view_vector(elev: float, azim: float) -> np.ndarray:
+    """The unit vector from the centre of a 3-D axes towards the eye, for matplotlib's
+    ``elev`` and ``azim`` (degrees; roll 0): (cos e cos a, cos e sin a, sin e)."""
+    e, a = math.radians(elev), math.radians(azim)
+    return np.array([math.cos(e) * math.cos(a), math.cos(e) * math.sin(a), math.sin(e)])
+
+
+#: The view :func:`plot_dh_parameters` prefers (degrees), and the smallest angle it accepts
+#: between the view direction and the plane of an α or θ arc (seen face-on enough to read).
+DH_PREFERRED_VIEW = (24.0, -58.0)
+DH_MIN_ARC_VIEW_ANGLE = 33.0
+
+
+def dh_view(normals, preferred=DH_PREFERRED_VIEW) -> tuple[float, float]:
+    """(elev, azim) in degrees from which every plane with a unit normal in ``normals`` (the
+    α and θ arcs' planes) makes at least :data:`DH_MIN_ARC_VIEW_ANGLE` degrees with the view
+    direction (``|n · v| ≥ sin 33°``), the closest such view to ``preferred`` on a grid of
+    2° in elevation (−20° … 70°) and 3° in azimuth; if there is none, the view that makes the
+    smallest such angle largest."""
+    normals = np.asarray(normals, dtype=float).reshape(-1, 3)
+    want = _view_vector(*preferred)
+    elevs = np.arange(-20.0, 70.1, 2.0)
+    azims = np.arange(-180.0, 180.0, 3.0)
+    e, a = np.meshgrid(np.radians(elevs), np.radians(azims), indexing="ij")
+    views = np.stack([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)], axis=-1)
+    if len(normals) == 0:
+        return preferred
+    score = np.abs(views @ normals.T).min(axis=-1)
+    ok = score >= math.sin(math.radians(DH_MIN_ARC_VIEW_ANGLE))
+    if np.any(ok):
+        closeness = np.where(ok, views @ want, -np.inf)
+        k = np.unravel_index(np.argmax(closeness), closeness.shape)
+    else:
+        k = np.unravel_index(np.argmax(score), score.shape)
+    return float(elevs[k[0]]), float(azims[k[1]])
+
+
+def _arc_normals(chain: Chain, q) -> np.ndarray:
+    """The unit normals of the planes of the α and θ arcs :func:`plot_dh_parameters` draws at
+    ``q``: x_{i-1} for each α_{i-1} ≠ 0, z_i for each θ_i ≠ 0 (the modified frames)."""
+    rows = dh_parameters(chain, q)
+    normals = [r["x_prev"] for r in rows if abs(r["alpha"]) >= DH_ZERO]
+    normals += [r["z"] for r in rows if abs(r["theta"]) >= DH_ZERO]
+    return np.array(normals).reshape(-1, 3)
+
+
+def _best_arc_view_sine(normals) -> float:
+    """max over :func:`dh_view`'s grid of min |n · v|: how face-on the best view sees every
+    arc (the sine of the smallest angle between the view and an arc's plane)."""
+    if len(normals) == 0:
+        return 1.0
+    e, a = np.meshgrid(np.radians(np.arange(-20.0, 70.1, 2.0)),
+                       np.radians(np.arange(-180.0, 180.0, 3.0)), indexing="ij")
+    views = np.stack([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)], axis=-1)
+    return float(np.abs(views @ np.asarray(normals).T).min(axis=-1).max())
+
+
+def illustrative_q(chain: Chain, angle: float = 0.35) -> np.ndarray:
+    """A configuration for a DH figure that shows the joints' motion and can be seen well:
+    each prismatic joint at the middle of its limits (``qlim``; 0.3 m without them: the
+    Stanford arm's q_3 > 0 puts its wrist off the shoulder), as many revolute joints as
+    possible turned by ±``angle`` rad (so their θ arcs show where θ's offset is 0), the
+    others at 0, such that one view sees every α and θ arc at least
+    :data:`DH_MIN_ARC_VIEW_ANGLE` degrees off its plane (:func:`dh_view`); the first such
+    choice, most joints turned first (signs alternating)."""
+    import itertools
+
+    if not isinstance(chain, Chain):
+        raise ValueError(f"chain must be a lab.dh.Chain; got {type(chain).__name__}")
+    mod = chain.to_modified() if chain.convention != "modified" else chain
+    base = np.zeros(mod.n)
+    revolute = []
+    for k, row in enumerate(mod.rows):
+        if row.revolute:
+            revolute.append(k)
+        else:
+            base[k] = 0.5 * (row.qlim[0] + row.qlim[1]) if row.qlim is not None else 0.3
+    need = math.sin(math.radians(DH_MIN_ARC_VIEW_ANGLE))
+    best, best_sine = None, -1.0
+    for turned in range(len(revolute), -1, -1):
+        for which in itertools.combinations(revolute, turned):
+            q = base.copy()
+            for j, k in enumerate(which):
+                q[k] = angle if j % 2 == 0 else -angle
+            sine = _best_arc_view_sine(_arc_normals(mod, q))
+            if sine >= need:
+                return q
+            if sine > best_sine:
+                best, best_sine = q, sine
+    return best
 
 
 def _arc_head(ax, arc, colour) -> None:
@@ -620,19 +771,30 @@ def _arc_head(ax, arc, colour) -> None:
               zorder=6)
 
 
+#: The DH table's column headers, in the lecture's notation (mathtext).
+DH_TABLE_HEADERS = ("$i$", r"$\alpha_{i-1}$", "$a_{i-1}$", "$d_i$", r"$\theta_i$")
+
+
 def _dh_table_text(fig, rows, ax) -> None:
-    """Every row's values (the zeros too) as a monospace table beside the 3-D axes."""
-    lines = [f"{'i':>2}  {'α_{i-1}':>8}  {'a_{i-1}':>8}  {'d_i':>8}  {'θ_i':>8}"]
-    for r in rows:
-        lines.append(f"{r['i']:>2}  {format_angle(r['alpha']):>8}  {r['a']:>8.4g}  "
-                     f"{r['d']:>8.4g}  {format_angle(r['theta']):>8}")
-    text = ("\n".join(lines).replace("-", "−")
-            + "\n\n" + say("plots.dh_table_note"))
-    x = 0.70 if ax.get_position().x1 < 0.9 else 0.02
-    family = ["DejaVu Sans Mono", KOREAN_FONT] if korean_font_added() else "monospace"
-    fig.text(x, 0.5, text, family=family, fontsize=FONT["text"], va="center",
-             ha="left", gid="dh_table",
-             bbox={"boxstyle": "round,pad=0.5", "fc": "0.96", "ec": "0.6"})
+    """Every row's values (the zeros too) as a table beside the 3-D axes, its headers in the
+    lecture's notation (:data:`DH_TABLE_HEADERS`), the note on units below it."""
+    x0 = 0.70 if ax.get_position().x1 < 0.9 else 0.02
+    cells = [[str(r["i"]), format_angle(r["alpha"]), f"{r['a']:.4g}", f"{r['d']:.4g}",
+              format_angle(r["theta"])] for r in rows]
+    cells = [[c.replace("-", "−") for c in row] for row in cells]
+    height = 0.045 * (len(rows) + 1)
+    tax = fig.add_axes((x0, 0.5, 0.28, height), label="dh_table")
+    tax.axis("off")
+    table = tax.table(cellText=cells, colLabels=list(DH_TABLE_HEADERS), loc="center",
+                      cellLoc="center", bbox=(0.0, 0.0, 1.0, 1.0))
+    table.auto_set_font_size(False)
+    table.set_fontsize(FONT["text"])
+    table.set_gid("dh_table:cells")
+    for (r, _), cell in table.get_celld().items():
+        cell.set_edgecolor("0.6")
+        cell.set_facecolor("0.92" if r == 0 else "0.98")
+    fig.text(x0, 0.5 - 0.02, say("plots.dh_table_note"), fontsize=FONT["text"], va="top",
+             ha="left", gid="dh_table")
 
 
 # ---------------------------------------------------------------------------------------------

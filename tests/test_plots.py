@@ -604,3 +604,110 @@ def test_the_notebooks_figures_are_korean_and_miss_no_glyph():
         english = plots.plot_euler_rates()
     assert not hangul.search(english.axes[0].get_title())
     assert "Euler rates" in english.axes[0].get_title()
+
+
+def _view_cases():
+    """The three robots of issue 18's figures: the RRR at the lecture's q, the PUMA 560 as
+    `plots` draws it, the Stanford arm with its prismatic q_3 > 0 (lab.plots.illustrative_q)."""
+    stanford = robots.stanford_arm()
+    q = plots.illustrative_q(stanford)
+    assert q[2] > 0.3  # the wrist off the shoulder: mid-stroke of [0.30, 1.27] m
+    return [("rrr", robots.rrr(), np.array(robots.RRR_Q)),
+            ("puma560", robots.puma560(), np.array(plots.PUMA560_DH_Q)),
+            ("stanford", stanford, q)]
+
+
+@pytest.fixture(scope="module", params=_view_cases(), ids=lambda c: c[0])
+def dh_figure(request):
+    _, chain, q = request.param
+    fig = plots.plot_dh_parameters(chain, q)
+    fig.canvas.draw()
+    yield chain, q, fig
+    plt.close(fig)
+
+
+def test_every_arc_is_seen_face_on_enough(dh_figure):
+    """Oracle: geometry of the drawn figure. The view direction from the 3-D axes' elev and
+    azim, v = (cos e cos a, cos e sin a, sin e) (matplotlib's convention; the projection is
+    orthographic, so one v for all); each drawn α/θ arc's plane from its own points (the
+    normal: the smallest singular vector of the centred points, with the arc's centre, the
+    foot of the common normal or B_i's origin, from Chain.frames). Every plane makes ≥ 30°
+    with v: |n · v| ≥ sin 30°."""
+    chain, q, fig = dh_figure
+    ax = fig.axes[0]
+    assert ax.name == "3d" and np.isinf(ax._focal_length)  # set_proj_type("ortho")
+    e, a = np.radians(ax.elev), np.radians(ax.azim)
+    v = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    mod = chain.to_modified() if chain.convention != "modified" else chain
+    F = mod.frames(q)
+    arcs = [ln for ln in ax.lines if str(ln.get_gid()).startswith(("alpha_", "theta_"))
+            and "_ref_" not in str(ln.get_gid())]
+    expected = sum(abs(r.alpha) > 1e-12 for r in mod.rows) + sum(
+        abs(r.theta + (qi if r.revolute else 0.0)) > 1e-12 for r, qi in zip(mod.rows, q,
+                                                                           strict=True))
+    assert len(arcs) == expected and expected >= 3
+    for line in arcs:
+        pts = np.array(line.get_data_3d()).T
+        kind, i = line.get_gid().split("_")
+        i = int(i)
+        centre = (F[i][:3, 3] + mod.rows[i].a * F[i][:3, 0] if kind == "alpha"
+                  else F[i][:3, 3])
+        _, _, vt = np.linalg.svd(np.vstack([pts - centre]))
+        normal = vt[-1]
+        angle = np.degrees(np.arcsin(min(1.0, abs(float(normal @ v)))))
+        assert angle >= 30.0, (line.get_gid(), angle)
+
+
+def _boxes(fig):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = FigureCanvasAgg(fig)  # (the autouse fixture closed the figure's pyplot canvas)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    ax = fig.axes[0]
+    labels = [t for t in ax.texts if t.get_visible() and t.get_text().strip()]
+    # the text's own box (an Annotation's extent would add its leader line)
+    return labels, [Text.get_window_extent(t, renderer) for t in labels], renderer
+
+
+def test_no_two_labels_overlap_in_the_drawn_figure(dh_figure):
+    """Oracle: matplotlib's renderer: the window extent (pixels) of every label's text in
+    the 3-D axes as drawn; no two overlap, none overlaps the legend, every one lies in the
+    figure (leader lines may cross other labels)."""
+    _, _, fig = dh_figure
+    labels, boxes, renderer = _boxes(fig)
+    assert len(labels) >= 10
+    legend = fig.axes[0].get_legend().get_window_extent(renderer)
+    W, H = fig.canvas.get_width_height()  # the Agg canvas _boxes drew
+    for k, (t, b) in enumerate(zip(labels, boxes, strict=True)):
+        assert not b.overlaps(legend), t.get_text()
+        assert 0 <= b.x0 and b.x1 <= W and 0 <= b.y0 and b.y1 <= H, t.get_text()
+        for t2, b2 in zip(labels[k + 1:], boxes[k + 1:], strict=True):
+            assert not b.overlaps(b2), (t.get_text(), t2.get_text())
+
+
+def test_the_table_headers_are_the_lectures_symbols_in_math(dh_figure):
+    """Oracle: the lecture's notation α_{i-1}, a_{i-1}, d_i, θ_i, written as mathtext (no raw
+    "α_{i-1}" in the figure): the header cells of the drawn table."""
+    chain, _, fig = dh_figure
+    tables = [t for a in fig.axes for t in a.tables]
+    assert len(tables) == 1
+    cells = tables[0].get_celld()
+    headers = [cells[0, c].get_text().get_text() for c in range(5)]
+    assert headers == ["$i$", r"$\alpha_{i-1}$", "$a_{i-1}$", "$d_i$", r"$\theta_i$"]
+    assert len({r for r, _ in cells}) == chain.n + 1  # a row per joint under the headers
+    raw = [t.get_text() for t in fig.findobj(Text) if "_{" in t.get_text()
+           and "$" not in t.get_text()]
+    assert not raw, raw
+
+
+def test_the_view_is_the_callers_when_given():
+    """Oracle: the elev/azim passed (backward compatible); dh_view's own rule on three
+    orthogonal arc normals: the view it picks keeps each ≥ 33° off the arc planes."""
+    fig = plots.plot_dh_parameters(robots.rrr(), robots.RRR_Q, elev=20.0, azim=-40.0)
+    assert (fig.axes[0].elev, fig.axes[0].azim) == (20.0, -40.0)
+    plt.close(fig)
+    elev, azim = plots.dh_view(np.eye(3))
+    e, a = np.radians(elev), np.radians(azim)
+    v = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    assert np.all(np.abs(np.eye(3) @ v) >= np.sin(np.radians(33.0)) - 1e-12)
