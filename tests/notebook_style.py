@@ -266,12 +266,14 @@ def comment_hangul_share(nb) -> tuple[float, list[str]]:
 PARTICLES = ("은 는 이 가 을 를 의 에 에서 에는 에서는 에도 와 과 와의 과의 와는 과는 "
              "로 으로 로는 으로는 로의 으로의 로도 으로도 도 만 까지 부터 처럼 보다 만큼 "
              "이고 이며 이다 입니다 이면 이라 이라고 이라서 이라는 라는 라고 이므로 "
-             "이나 나 인 일 이지만 에게 에서의").split()
+             "이나 나 인 일 이지만 에게 에서의 까지의 까지는 부터는 만의 에서도 와도 과도 "
+             "이라면 라면 으로서 로서").split()
 _PARTICLE = "|".join(sorted(PARTICLES, key=len, reverse=True))
 #: a particle after a space that follows a Latin or Greek word or a number, a code span, math, a
-#: bracket, a format field or a quotation: "MuJoCo 는", "`lab` 은", "$B_0$ 의", "q = 0 에서",
+#: closing parenthesis, a format field or a quotation (not "]": "[그림 생략] 이 컴퓨터" is a
+#: demonstrative): "MuJoCo 는", "`lab` 은", "$B_0$ 의", "q = 0 에서",
 #: "ω 는", "(frame) 을", "{x} 의", "\"평행\" 은"
-_BEFORE = "[A-Za-z0-9_\u0370-\u03ff\u0300-\u036f`$)\\]}\"”」]"  # Latin, Greek, code, math, …
+_BEFORE = "[A-Za-z0-9_\u0370-\u03ff\u0300-\u036f`$)}\"”」]"  # Latin, Greek, code, math, …
 _DETACHED = re.compile(_BEFORE + r"[ \t]+(" + _PARTICLE + r")(?=[\s.,;:!?)\]\"']|$)", re.M)
 # quotations keep the quoted words: "…", *"…"*, “…”
 _QUOTED = re.compile(r"\"[^\"]*\"|“[^”]*”|「[^」]*」")
@@ -392,6 +394,8 @@ def narrow_renders(renders) -> list[str]:
 
 
 SUMMARY_MARK = "# 이 절의 종합 점검"
+#: an exercise's self-check cell, the exercises' summary check
+SELF_CHECK_MARK = "# 자가 점검"
 
 
 def _string_lines(source: str) -> set[int]:
@@ -408,7 +412,8 @@ def _string_lines(source: str) -> set[int]:
 
 def teaching_cells(nb) -> list[tuple[int, int]]:
     """(index, lines) of each teaching code cell: visible code cells but the first (imports and
-    set-up) and the summary checks ("# 이 절의 종합 점검"); lines are the non-blank lines not
+    set-up), the summary checks ("# 이 절의 종합 점검") and an exercise's self-checks ("# 자가
+    점검"); lines are the non-blank lines not
     inside a multi-line string (a model's text is read as the model, not as code)."""
     found, first = [], True
     for k, cell in enumerate(nb.cells):
@@ -418,7 +423,7 @@ def teaching_cells(nb) -> list[tuple[int, int]]:
             first = False
             continue
         source = visible_source(cell)
-        if not source.strip() or source.lstrip().startswith(SUMMARY_MARK):
+        if not source.strip() or source.lstrip().startswith((SUMMARY_MARK, SELF_CHECK_MARK)):
             continue
         skip = _string_lines(source)
         lines = [ln for n, ln in enumerate(source.splitlines()) if ln.strip() and n not in skip]

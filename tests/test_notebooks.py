@@ -189,6 +189,125 @@ def test_the_style_measures_can_fail():
     assert style.glyph_warnings(warn)
 
 
+# ------------------------------------------ issue 18: real predictions, one Korean, less code
+
+GLOSSARY = ROOT / "notebooks" / style.GLOSSARY
+LOCALE_KO = sorted((ROOT / "lab" / "locale" / "ko").glob("*.py"))
+#: Hangul letters per counted letter of the code comments and docstrings of a notebook.
+COMMENT_SHARE = 0.8
+#: Most non-blank lines of a teaching code cell ("about 8"; a model's text not counted).
+TEACHING_LINES = 10
+
+
+def _variants() -> dict[str, str]:
+    return style.forbidden_variants(GLOSSARY.read_text(encoding="utf-8"))
+
+
+def test_the_glossary_fixes_the_terms_issue_18_names():
+    """Oracle: the glossary page's table. Each term the issue found in two voices is fixed
+    once, with its forbidden variants."""
+    variants = _variants()
+    for variant, term in [("공통 법선", "공통 수선"), ("야코비안", "자코비안"),
+                          ("짐벌 락", "짐벌 잠김"), ("Stanford 팔", "스탠퍼드 팔"),
+                          ("작업 영역", "작업 공간"), ("라벨", "이름표"),
+                          ("회전 오차", "자세 오차"), ("둘레로", "…을 중심으로")]:
+        assert variants.get(variant) == term, (variant, variants.get(variant))
+
+
+@pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=_id)
+def test_each_prediction_is_real(path):
+    """Oracle: the stored notebook. Every predict prompt marks its answer's giveaway strings
+    (metadata lab.answer); none is in the visible source of its reveal (hidden input shows
+    none); an explanation (markdown) follows the reveal."""
+    assert not style.predict_leaks(nbformat.read(path, as_version=4))
+
+
+@pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=_id)
+def test_notebook_uses_the_glossarys_terms_with_particles_attached(path):
+    """Oracle: notebooks/용어.md (its column of words not to use) and Korean spacing: no
+    forbidden variant outside quotations, and no particle written apart from the Latin word,
+    number, code or math before it ("MuJoCo 는"), in markdown, strings and comments."""
+    nb = nbformat.read(path, as_version=4)
+    assert not style.notebook_glossary_slips(nb, _variants())
+    assert not style.notebook_detached_particles(nb)
+
+
+@pytest.mark.parametrize("path", LOCALE_KO, ids=lambda p: p.name)
+def test_korean_messages_use_the_glossarys_terms_with_particles_attached(path):
+    """Oracle: as above, for the Korean catalogue lab/locale/ko (feedback, figures)."""
+    text = path.read_text(encoding="utf-8")
+    assert not style.glossary_slips(text, _variants(), prose=False)
+    assert not style.detached_particles(text)
+
+
+@pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=_id)
+def test_code_comments_are_korean(path):
+    """Oracle: the letters of the stored code cells' comments and docstrings; at least
+    COMMENT_SHARE of them are Hangul (code names, proper names and short words aside)."""
+    share, words = style.comment_hangul_share(nbformat.read(path, as_version=4))
+    assert share >= COMMENT_SHARE, f"Hangul share {share:.2f}; English words: {words[:40]}"
+
+
+@pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=_id)
+def test_teaching_cells_are_short_and_plain(path):
+    """Oracle: the stored notebook's visible code cells past the first, summary checks aside:
+    at most TEACHING_LINES non-blank lines each, and none of the idioms a first-year does not
+    read (einsum, moveaxis, np.angle(np.exp(…)), batched .mT, swapaxes)."""
+    nb = nbformat.read(path, as_version=4)
+    long = [(k, n) for k, n in style.teaching_cells(nb) if n > TEACHING_LINES]
+    assert not long, f"cells (index, lines) over {TEACHING_LINES} lines: {long}"
+    assert not style.hard_idioms(nb)
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS + EXERCISES, ids=_id)
+def test_mujoco_pictures_are_wide_enough_to_show_the_frames(path, executed):
+    """Oracle: the PNG/GIF headers of the executed notebook's MuJoCo renders: stills at least
+    RENDER_WIDTH px wide, animations at least GIF_WIDTH."""
+    assert not style.narrow_renders(find_renders(executed(path)))
+
+
+def test_the_issue_18_measures_can_fail():
+    """Oracle: hand-made cells whose answer is known: a reveal that shows its answer, a prompt
+    without tokens, a reveal without explanation; a forbidden variant and a detached particle;
+    English comments; a long teaching cell and an einsum; a 320 px render."""
+    prompt = nbformat.v4.new_markdown_cell("**예측해 보세요.** y축은?",
+                                           metadata={"tags": ["predict"],
+                                                     "lab": {"answer": ["e_z"]}})
+    leak = new_notebook(cells=[prompt, new_code_cell("assert y == e_z  # 답"),
+                               nbformat.v4.new_markdown_cell("설명")])
+    assert style.predict_leaks(leak) == ["cell 1 (reveal of 0) shows 'e_z'"]
+    hidden = nbformat.v4.new_code_cell("assert y == e_z",
+                                       metadata={"jupyter": {"source_hidden": True}})
+    leak.cells[1] = hidden
+    assert style.predict_leaks(leak) == []
+    leak.cells.pop()
+    assert style.predict_leaks(leak) == ["cell 1 (reveal of 0) is not followed by an explanation"]
+    leak.cells[0].metadata.pop("lab")
+    assert "no answer tokens" in style.predict_leaks(leak)[0]
+    variants = style.forbidden_variants("| 용어 | 영어 | 쓰지 않는 말 |\n|---|---|---|\n"
+                                        "| 자코비안 | Jacobian | 야코비안, 자코비언 |\n")
+    assert variants == {"야코비안": "자코비안", "자코비언": "자코비안"}
+    assert style.glossary_slips("야코비안의 열", variants)
+    assert not style.glossary_slips('강의의 "야코비안" 은 인용', variants)
+    assert len(style.detached_particles("MuJoCo 는 $B_0$ 의 q = 0 에서")) == 3
+    assert not style.detached_particles("MuJoCo는 $B_0$의 원점, 이 행렬")
+    english = new_notebook(cells=[new_code_cell("x = 1  # the position of the point")])
+    assert style.comment_hangul_share(english)[0] == 0.0
+    english.cells[0].source = "x = 1  # 점의 위치"
+    assert style.comment_hangul_share(english)[0] == 1.0
+    long = new_notebook(cells=[new_code_cell("import numpy"),
+                               new_code_cell("\n".join(f"x{k} = {k}" for k in range(12))),
+                               new_code_cell("M = \'\'\'<a>\n<b/>\n<c/>\n</a>\'\'\'\n"
+                                             "np.einsum('i,i', a, a)")])
+    assert style.teaching_cells(long) == [(1, 12), (2, 2)]
+    assert style.hard_idioms(long) == ["cell 2: einsum"]
+    import base64
+    import struct
+    png = b"\x89PNG\r\n\x1a\n" + b"\0\0\0\rIHDR" + struct.pack(">II", 320, 240) + b"\0" * 40
+    out = {"data": {"image/png": base64.b64encode(png).decode()}}
+    assert style.narrow_renders([out]) == ["png 320 px < 800 px"]
+
+
 # ---------------------------------------------------------------------------- the runner
 
 

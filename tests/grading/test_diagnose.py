@@ -5,7 +5,7 @@ Oracles:
 - the wrong corpus ``wrong/``: each file is the reference ``solutions/solution.py`` with one
   function replaced by a known mistake; its function, run here on inputs where the mistake shows,
   must be diagnosed in Korean and in English, each naming that mistake in its language's words
-  (the lecture's terms in Korean: 전치, 역순, 도(degree), 표준 DH, 짐벌 락, …); the frame-assignment
+  (the lecture's terms in Korean: 전치, 역순, 도, 표준 DH, 짐벌 잠김, …); the frame-assignment
   files are judged by lab.assignment against MuJoCo's joint axes, whose verdict (the mistake's
   name, the frame, the corrected row) must not depend on the language;
 - each Cardan mistake model, built here from its definition (the angles in degrees, of Rᵀ, in the
@@ -95,7 +95,7 @@ CORPUS = {
     "no_singular_branch": ("euler_zxz_from_matrix", (matrix_from_euler_zxz(0.7, 0.0, 0.4),),
                            matrix_from_euler_zxz(0.7, 0.0, 0.4),
                            {"en": ["singular", "gimbal lock", "φ = 0"],
-                            "ko": ["특이점", "짐벌 락", "φ = 0"]}),
+                            "ko": ["특이점", "짐벌 잠김", "φ = 0"]}),
     "rates_reversed": ("euler_zxz_rates", (Q, OMEGA), euler_zxz_rates(Q, OMEGA),
                        {"en": ["reverse order", "errata.md#e4"], "ko": ["역순", "errata.md#e4"]}),
     "rates_world_omega": ("euler_zxz_rates", (Q, OMEGA), euler_zxz_rates(Q, OMEGA),
@@ -254,7 +254,7 @@ _CARDAN_WORDS = {
     "zyx": {"en": ["Z-Y-X sequence", "X-Y-Z"], "ko": ["Z-Y-X 순서", "X-Y-Z"]},
     "range": {"en": ["outside [−π/2, π/2]"], "ko": ["[−π/2, π/2] 밖"]},
     "singular": {"en": ["gimbal lock", "α + γ (β = π/2)", "γ = 0"],
-                 "ko": ["짐벌 락", "α + γ (β = π/2)", "γ = 0"]},
+                 "ko": ["짐벌 잠김", "α + γ (β = π/2)", "γ = 0"]},
 }
 
 

@@ -15,7 +15,7 @@ MESSAGES = {
     "checks_ex2.cardan_range": "β = {beta}: β는 [−π/2, π/2] 안에 있어야 합니다.",
     "checks_ex2.three_rates": "세 변화율 {names}, 곧 shape (3,)의 값을 기대했지만 shape "
                               "{shape}인 값을 받았습니다.",
-    "checks_ex2.jacobian": "반환한 변화율을 MuJoCo의 물체 좌표계 야코비안으로 옮기면 ω_K = "
+    "checks_ex2.jacobian": "반환한 변화율을 MuJoCo의 물체 좌표계 자코비안으로 옮기면 ω_K = "
                            "{mapped}입니다: 주어진 ω_K는 {omega}입니다(오차 {error}, "
                            "{tolerance}).",
     "checks_ex2.raises": "ValueError 발생",

@@ -30,8 +30,9 @@ MESSAGES = {
     "diagnose.rot.axis": "{right}축이 아니라 {wrong}축을 기준으로 회전했습니다: 강의의 {active}",
     "diagnose.rot.sequence": "강의의 {right_seq} 순서(ᴵA_K = {right}) 대신 {seq} 순서"
                              "({seq_product})를 썼습니다",
-    "diagnose.rot.reverse": "회전을 역순({reversed})으로 곱했습니다: 움직이는 축에 대한 회전은 "
-                            "적용하는 순서대로 왼쪽에서 오른쪽으로 곱하므로 ᴵA_K = {right}입니다",
+    "diagnose.rot.reverse": "회전을 역순({reversed})으로 곱했습니다: 움직이는 축을 중심으로 "
+                            "한 회전은 적용하는 순서대로 왼쪽에서 오른쪽으로 곱하므로 "
+                            "ᴵA_K = {right}입니다",
     "diagnose.rot.passive_all": "기본 회전 행렬이 전치된 수동(passive) 행렬입니다: 강의의 "
                                 "능동(active) 행렬 A_x, A_y, A_z로 곱을 만드세요({active})",
     "diagnose.rot.passive_one": "곱 안의 A_{axis}가 전치되어 있습니다(능동 대신 수동 행렬이니 "
@@ -63,7 +64,7 @@ MESSAGES = {
                                              "ᴵA_K = A_z(ψ) A_x(ϑ) A_z(φ)에서 읽으세요",
     "diagnose.euler.from_matrix.reversed": "각을 (φ, ϑ, ψ) 역순으로 반환했습니다: (ψ, ϑ, φ) "
                                            "순서로 반환하세요",
-    "diagnose.euler.from_matrix.singular": "R이 특이점에 있습니다(sin ϑ = 0, 짐벌 락): {kind}만 "
+    "diagnose.euler.from_matrix.singular": "R이 특이점에 있습니다(sin ϑ = 0, 짐벌 잠김): {kind}만 "
                                            "정해지고, 0이 되는 성분 R13, R23, R31, R32의 "
                                            "atan2는 임의의 각을 줍니다. sin ϑ ≈ 0을 == 0이 "
                                            "아니라 허용 오차로 검출해 φ = 0으로 두고 "
@@ -82,7 +83,7 @@ MESSAGES = {
                                        "카르단 각은 ᴵA_K = A_x(α) A_y(β) A_z(γ)의 각이고, 이 "
                                        "행렬의 첫째 행은 (cβ cγ, −cβ sγ, sβ), 셋째 열은 "
                                        "(sβ, −sα cβ, cα cβ)입니다",
-    "diagnose.cardan.from_matrix.singular": "R이 특이점에 있습니다(cos β = 0, 짐벌 락): {kind}만 "
+    "diagnose.cardan.from_matrix.singular": "R이 특이점에 있습니다(cos β = 0, 짐벌 잠김): {kind}만 "
                                             "정해지고, 0이 되는 성분 R11, R12, R23, R33의 "
                                             "atan2는 임의의 각을 줍니다. cos β ≈ 0을 == 0이 "
                                             "아니라 허용 오차로 검출해 γ = 0으로 두고 "
