@@ -3,7 +3,8 @@
 Oracles:
 
 - a correct reference, ``solutions/ex78.py`` (plain numpy, written without the lab), must score
-  full marks on every check of both exercises;
+  full marks on every check of both exercises, and so must the same answers as float32 arrays
+  and as nested lists;
 - the corpus ``wrong/ex7_*.py``, ``wrong/ex8_*.py``: each file is that reference with one
   function replaced by a common mistake (appended, so its definitions win). Each must score
   exactly the share of each check derived by hand from the check's cases (listed in its
@@ -137,9 +138,29 @@ def _aimed_exercise(name: str) -> int:
     return PARSED[WRONG[name][0]]["exercise"]
 
 
+#: Correct but unusual answers: the reference's results as float32 (rounding about 6e-8 per
+#: entry, inside the tolerance 1e-6) and as nested Python lists.
+UNUSUAL = {"ex78_float32": "np.asarray({call}, dtype=np.float32)", "ex78_lists": "{call}.tolist()"}
+FUNCTIONS = ("rrr_jacobian", "geometric_jacobian_from_table", "rrr_ik_all", "dls_step")
+
+
+def _unusual(how: str) -> str:
+    """The reference with each graded function's result passed through ``how``; the reference's
+    own functions renamed ``_exact_<name>``."""
+    source = re.sub(rf"\b({'|'.join(FUNCTIONS)})\b", r"_exact_\1",
+                    REFERENCE.read_text(encoding="utf-8"))
+    wrappers = "".join(f"\n\ndef {f}(*args):\n    return {how.format(call=f'_exact_{f}(*args)')}\n"
+                       for f in FUNCTIONS)
+    return source + wrappers
+
+
 def _submissions(folder: Path) -> list[Path]:
     reference = REFERENCE.read_text(encoding="utf-8")
     paths = [REFERENCE]
+    for name, how in UNUSUAL.items():
+        path = folder / f"{name}.py"
+        path.write_text(_unusual(how), encoding="utf-8")
+        paths.append(path)
     for wrong in WRONG_FILES:
         path = folder / wrong.name
         path.write_text(reference + "\n\n" + wrong.read_text(encoding="utf-8"), encoding="utf-8")
@@ -162,7 +183,7 @@ def graded(tmp_path_factory):
 @pytest.fixture(scope="module")
 def graded_ko(tmp_path_factory):
     """{wrong file: {check function: CheckResult}} in Korean, on the exercise it aims at."""
-    paths = _submissions(tmp_path_factory.mktemp("ex78_ko"))[1:]
+    paths = _submissions(tmp_path_factory.mktemp("ex78_ko"))[1 + len(UNUSUAL):]
     out = {}
     for exercise in (7, 8):
         mine = [p for p in paths if _aimed_exercise(p.stem) == exercise]
@@ -197,6 +218,14 @@ def test_the_reference_scores_full_marks(graded):
     for name, check in results.items():
         assert check.passed and check.score == check.points, f"{name}: {check.output}"
         assert check.output.startswith("All ")
+
+
+@pytest.mark.timeout(600)
+@pytest.mark.parametrize("name", sorted(UNUSUAL))
+def test_correct_but_unusual_answers_score_full_marks(graded, name):
+    """Oracle: these submissions are correct (float32 results, nested lists)."""
+    for check, result in graded[name].items():
+        assert result.score == result.points, f"{name}, {check}: {result.output}"
 
 
 def test_every_wrong_file_is_in_the_table():
