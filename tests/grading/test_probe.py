@@ -55,13 +55,24 @@ def test_with_every_layer_nothing_leaks(hidden):
     assert result.to_json()["isolated"] is True
 
 
+def _world_readable(path: Path) -> bool:
+    """Whether any user may read ``path``: o+r on it, o+x on every folder above it."""
+    path = path.resolve()
+    return bool(path.stat().st_mode & 0o004) and all(
+        p.stat().st_mode & 0o001 for p in path.parents)
+
+
 @pytest.mark.skipif(not ROOT, reason="the uid layer exists only when the grader is root")
 def test_the_uid_layer_alone_leaks_what_is_world_readable(hidden, monkeypatch):
+    """Oracle: the file modes. Another uid reads what is world-readable, and only that: the
+    hidden check (made so by the fixture), and the lab when the checkout is (a checkout in a
+    mode-0700 home is not)."""
     monkeypatch.setenv(LAYERS_ENV, "uid")
     result = probe.run_probe(hidden_dir=hidden)
     assert not result.isolated
     leaked = " ".join(result.leaks)
-    assert "a file of the lab package" in leaked
+    lab_init = Path(probe.__file__).resolve().parents[2] / "__init__.py"
+    assert ("a file of the lab package" in leaked) == _world_readable(lab_init)
     assert f"the hidden check test_secret.py ({hidden / 'test_secret.py'})" in leaked
     assert "landlock" not in " ".join(result.measures) and "setuid" in result.measures
     refusal = result.refusal()
@@ -218,7 +229,7 @@ def _grade(*args, layers: str | None = None, cwd=None, abi: int | None = None):
 
 
 # (layers, Landlock ABI cap, a leak named, the missing layer named)
-_GAPS = {"files": ("uid", None, "a file of the lab package", "Missing: Landlock ("),
+_GAPS = {"no-landlock": ("uid", None, "a process of its own (fork)", "Missing: Landlock ("),
          "channels": (_NO_SECCOMP, 5, "an abstract UNIX socket of the grader's",
                       "Missing: Landlock ABI 6 (signal and abstract-socket scoping")}
 
@@ -227,9 +238,10 @@ _GAPS = {"files": ("uid", None, "a file of the lab package", "Missing: Landlock 
 @pytest.mark.parametrize("gap", sorted(_GAPS))
 @pytest.mark.parametrize("official", ["json", "class", "hidden-dir"])
 def test_official_grading_refuses_when_a_canary_leaks(official, gap, tmp_path, hidden):
-    """Oracle: the uid layer alone leaks the world-readable lab, Landlock ABI 5 without
-    seccomp an abstract socket (tests above); every official form must then exit with the
-    refusal's status, naming what leaked and what is missing, and write nothing."""
+    """Oracle: the uid layer alone leaves fork (and the network) open, Landlock ABI 5 without
+    seccomp an abstract socket (tests above), wherever the checkout lives; every official
+    form must then exit with the refusal's status, naming what leaked and what is missing,
+    and write nothing."""
     layers, abi, leak, missing = _GAPS[gap]
     if abi is not None and landlock.abi_version() <= abi:
         pytest.skip("the kernel's own Landlock ABI must be newer than the one simulated")
