@@ -150,6 +150,20 @@ def test_the_starter_is_the_student_release_of_the_exercise_notebook():
         assert not any(isinstance(n, ast.Return) for n in ast.walk(node)), node.name
 
 
+def test_a_lab_installed_without_its_checkout_compares_without_a_starter(monkeypatch, tmp_path):
+    """Oracle: the instructor notebooks are not in the wheel (lab.grading.release says where
+    they are); without them there is no starter, and copies are still flagged."""
+    from lab.grading import release
+
+    monkeypatch.setattr(release, "EXERCISES_DIR", tmp_path / "not-here")
+    assert starter_code((1, 2)) == {}
+    sources = solutions((1,))
+    sources["twin.py"] = sources["lists_math.py"]
+    matches = find_copies(sources, exercises=(1,))
+    assert matches["twin.py"].flagged and matches["twin.py"].partner == "lists_math.py"
+    assert not matches["solution.py"].flagged
+
+
 @pytest.mark.timeout(120)
 def test_code_most_of_the_class_shares_is_left_out():
     """Oracle: code that every student holds (given out of band, not in the starter: one of
