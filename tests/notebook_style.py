@@ -32,6 +32,9 @@ QUESTIONS_MARK = "**생각해 볼 문제**"
 NAMES = frozenset({"MuJoCo", "DH", "Denavit", "Hartenberg", "numpy", "NumPy", "lab", "Euler",
                    "Cardan", "RRR", "RK4", "qpos", "site", "body", "hinge", "Jupyter", "rad",
                    "deg", "SCARA", "PUMA", "Stanford", "MJCF", "Landlock"})
+#: Machine words of comments, not English text: the release's solution markers ("### BEGIN
+#: SOLUTION"), Colab's form title ("#@title") and ruff's "noqa" (added for the exercises).
+NAMES = NAMES | {"BEGIN", "END", "SOLUTION", "title", "noqa"}
 _WORD = re.compile(r"[가-힣]+|[A-Za-z0-9_]+")  # a Latin "word" with _ or digits is a code name
 _HANGUL = re.compile(r"[가-힣]")
 # Unicode letters the lab's old markdown used for frame superscripts/subscripts (ᴵA_K, ⁰D₃)
@@ -267,7 +270,7 @@ PARTICLES = ("은 는 이 가 을 를 의 에 에서 에는 에서는 에도 와
              "로 으로 로는 으로는 로의 으로의 로도 으로도 도 만 까지 부터 처럼 보다 만큼 "
              "이고 이며 이다 입니다 이면 이라 이라고 이라서 이라는 라는 라고 이므로 "
              "이나 나 인 일 이지만 에게 에서의 까지의 까지는 부터는 만의 에서도 와도 과도 "
-             "이라면 라면 으로서 로서").split()
+             "이라면 라면 으로서 로서 마다 씩 끼리").split()
 _PARTICLE = "|".join(sorted(PARTICLES, key=len, reverse=True))
 #: a particle after a space that follows a Latin or Greek word or a number, a code span, math, a
 #: closing parenthesis, a format field or a quotation (not "]": "[그림 생략] 이 컴퓨터" is a
