@@ -555,7 +555,7 @@ def plot_dh_parameters(chain: Chain, q=None, ax=None, *, title: str | None = Non
     _equal_3d(ax, extent, margin=0.05 * size)
     _label_3d(ax)
     if elev is None or azim is None:
-        auto = dh_view(_arc_normals(mod, q))
+        auto = dh_view(_arc_normals(mod, q), points=points)
         elev = auto[0] if elev is None else elev
         azim = auto[1] if azim is None else azim
     ax.set_proj_type("ortho")  # the view direction is one for the whole figure
@@ -685,12 +685,15 @@ DH_PREFERRED_VIEW = (24.0, -58.0)
 DH_MIN_ARC_VIEW_ANGLE = 33.0
 
 
-def dh_view(normals, preferred=DH_PREFERRED_VIEW) -> tuple[float, float]:
+def dh_view(normals, preferred=DH_PREFERRED_VIEW, points=None) -> tuple[float, float]:
     """(elev, azim) in degrees from which every plane with a unit normal in ``normals`` (the
     α and θ arcs' planes) makes at least :data:`DH_MIN_ARC_VIEW_ANGLE` degrees with the view
-    direction (``|n · v| ≥ sin 33°``), the closest such view to ``preferred`` on a grid of
-    2° in elevation (−20° … 70°) and 3° in azimuth; if there is none, the view that makes the
-    smallest such angle largest."""
+    direction (``|n · v| ≥ sin 33°``), on a grid of 2° in elevation (−20° … 70°) and 3° in
+    azimuth: of those, the one where ``points`` (k, 3; the frame origins and the feet of the
+    common normals), seen along the view, lie farthest apart (the smallest distance between two
+    distinct ones, in units of their spread), ties going to the view closest to
+    ``preferred``; without ``points``, the closest to ``preferred``. If no view sees every arc
+    so, the one that makes the smallest such angle largest."""
     normals = np.asarray(normals, dtype=float).reshape(-1, 3)
     want = _view_vector(*preferred)
     elevs = np.arange(-20.0, 70.1, 2.0)
@@ -701,11 +704,24 @@ def dh_view(normals, preferred=DH_PREFERRED_VIEW) -> tuple[float, float]:
         return preferred
     score = np.abs(views @ normals.T).min(axis=-1)
     ok = score >= math.sin(math.radians(DH_MIN_ARC_VIEW_ANGLE))
-    if np.any(ok):
-        closeness = np.where(ok, views @ want, -np.inf)
-        k = np.unravel_index(np.argmax(closeness), closeness.shape)
-    else:
+    if not np.any(ok):
         k = np.unravel_index(np.argmax(score), score.shape)
+        return float(elevs[k[0]]), float(azims[k[1]])
+    merit = views @ want  # in [-1, 1]
+    if points is not None and len(points) > 1:
+        pts = np.asarray(points, dtype=float).reshape(-1, 3)
+        keep = [0]
+        for k in range(1, len(pts)):  # distinct points only (B_0 = B_1 = B_2 once)
+            if np.min(np.linalg.norm(pts[keep] - pts[k], axis=1)) > 1e-9:
+                keep.append(k)
+        pts = pts[keep]
+        if len(pts) > 1:
+            spread = float(np.max(np.ptp(pts, axis=0)))
+            diffs = np.array([pts[i] - pts[j] for i in range(len(pts)) for j in range(i)])
+            along = views @ diffs.T  # (E, A, pairs): each difference's part along the view
+            seen = np.sqrt(np.maximum((diffs ** 2).sum(axis=1) - along ** 2, 0.0))
+            merit = merit + 4.0 * seen.min(axis=-1) / spread
+    k = np.unravel_index(np.argmax(np.where(ok, merit, -np.inf)), merit.shape)
     return float(elevs[k[0]]), float(azims[k[1]])
 
 

@@ -711,3 +711,29 @@ def test_the_view_is_the_callers_when_given():
     e, a = np.radians(elev), np.radians(azim)
     v = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
     assert np.all(np.abs(np.eye(3) @ v) >= np.sin(np.radians(33.0)) - 1e-12)
+
+
+@pytest.mark.parametrize("chain", [robots.stanford_arm(), robots.scara(), robots.puma560()],
+                         ids=["stanford", "scara", "puma560"])
+def test_illustrative_q_turns_joints_and_extends_slides_and_has_a_good_view(chain):
+    """Oracle: the chain's own limits (qlim) and dh_view's rule: prismatic joints at the
+    middle of their limits (the Stanford arm's q_3 = (0.3048 + 1.27)/2 m > 0), revolute ones
+    at 0 or ±0.35 rad with at least half of them turned, and a view exists from which every
+    α/θ arc of the figure at that q is ≥ 33° off its plane."""
+    q = plots.illustrative_q(chain)
+    mod = chain.to_modified() if chain.convention != "modified" else chain
+    turned = 0
+    for qi, row in zip(q, mod.rows, strict=True):
+        if row.revolute:
+            assert qi in (0.0, 0.35, -0.35)
+            turned += qi != 0.0
+        else:
+            assert qi == pytest.approx(0.5 * (row.qlim[0] + row.qlim[1]), abs=1e-15) and qi > 0
+    assert turned >= sum(r.revolute for r in mod.rows) / 2
+    fig = plots.plot_dh_parameters(chain, q)
+    e, a = np.radians(fig.axes[0].elev), np.radians(fig.axes[0].azim)
+    v = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    rows = plots.dh_parameters(mod, q)
+    normals = [r["x_prev"] for r in rows if abs(r["alpha"]) > 1e-12]
+    normals += [r["z"] for r in rows if abs(r["theta"]) > 1e-12]
+    assert min(abs(n @ v) for n in normals) >= np.sin(np.radians(33.0)) - 1e-12
