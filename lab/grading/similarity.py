@@ -51,7 +51,7 @@ import keyword
 import re
 import tokenize
 from collections import Counter
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import cache, lru_cache
 from pathlib import Path
@@ -261,7 +261,8 @@ def _code(source: str, keep: frozenset[str] = frozenset()) -> _Code:
                           if not isinstance(node, ast.Import | ast.ImportFrom | ast.Pass)]
         pieces = [_tokenized(text, chosen, aliases) for text in statements]
         return _joined(sorted(pieces, key=lambda piece: (piece.tokens, piece.text)))
-    except (SyntaxError, ValueError, RecursionError, MemoryError, tokenize.TokenError):
+    except (SyntaxError, ValueError, RecursionError, MemoryError, SystemError,
+            tokenize.TokenError):  # SystemError: python/cpython#106905 (see AST_LOCK)
         return _raw(source)
 
 
@@ -304,7 +305,7 @@ def _released_starter(path: str, mtime_ns: int) -> str:
             try:
                 with _ast_lock():
                     ast.parse(text)
-            except (SyntaxError, ValueError, RecursionError, MemoryError):
+            except (SyntaxError, ValueError, RecursionError, MemoryError, SystemError):
                 continue
             cells.append(text)
     return "\n\n".join(cells)
@@ -313,11 +314,11 @@ def _released_starter(path: str, mtime_ns: int) -> str:
 def starter_code(exercises: Sequence[int]) -> dict[int, str]:
     """{exercise: its released starter code} for the exercises whose instructor notebook
     (``notebooks/exercises/ex<N>_*.ipynb`` of the lab's checkout) is at hand: the student
-    release of the notebook (solutions replaced by stubs, :mod:`lab.grading.release`) as the
-    grader extracts a submission from it (:mod:`lab.grading.source`). An exercise without one
-    (a lab installed without its checkout, or without ``nbformat``, or a notebook that
-    cannot be released) is missing from the result;
-    its starter is then left out only through the class's common code (see the module doc)."""
+    release of the notebook (solutions replaced by stubs and solution cells removed, as
+    :mod:`lab.grading.release` hands it out): its code cells that parse. An exercise without
+    one (a lab installed without its checkout, or without ``nbformat``, or a notebook that
+    cannot be released) is missing from the result; its starter is then left out only
+    through the class's common code (see the module doc)."""
     from lab.grading.release import EXERCISES_DIR, exercise_number
 
     found: dict[int, str] = {}
@@ -460,6 +461,8 @@ _LAST: dict[tuple, _Documents] = {}
 
 def _documents(sources, exercises, starter) -> _Documents:
     sources = _check_sources(sources)
+    if isinstance(exercises, str | bytes) or not isinstance(exercises, Iterable):
+        raise ValueError(f"exercises must be a sequence of exercise numbers; got {exercises!r}")
     exercises = tuple(exercises)
     if not all(isinstance(n, int) and not isinstance(n, bool) for n in exercises):
         raise ValueError(f"exercises must be exercise numbers (int); got {list(exercises)!r}")
@@ -482,12 +485,14 @@ def find_copies(sources: Mapping[str, str], *, exercises: Sequence[int],
     """{submission key: its :class:`Match`} for a class.
 
     ``sources`` maps each submission's key (its file name) to the Python source of its graded
-    code (as :mod:`lab.grading.source` extracts it); ``exercises`` are the assignment's
-    exercises, whose starter code is left out; ``starter`` maps an exercise to its released
-    starter code (default: :func:`starter_code`, from the lab's checkout). Every submission is
-    compared with every other and with the lab's modules (:data:`LAB_MODULES`).
+    code (as :mod:`lab.grading.source` extracts it: its helpers, constants and aliases
+    included, since a copy of the lab hides there); ``exercises`` are the assignment's
+    exercises: their starter code is left out and their graded functions' names are kept;
+    ``starter`` maps an exercise to its released starter code (default: :func:`starter_code`,
+    from the lab's checkout). Every submission is compared with every other and with the
+    lab's modules (:data:`LAB_MODULES`). Deterministic: the same class gets the same matches
+    in every process.
     """
-    exercises = tuple(exercises)
     docs = _documents(sources, exercises, starter)
     keys = sorted(sources)
     partners = keys + [key for key in docs.codes if key.startswith("lab:")]

@@ -211,6 +211,7 @@ def test_scores_do_not_depend_on_the_process():
     ({"sources": {"a.py": 3}, "exercises": (1,)}, "sources"),
     ({"sources": {"lab:rotations": ""}, "exercises": (1,)}, "lab:"),
     ({"sources": {"a.py": ""}, "exercises": ("1",)}, "exercises"),
+    ({"sources": {"a.py": ""}, "exercises": 1}, "exercises"),
     ({"sources": {"a.py": ""}, "exercises": (1,), "starter": ["x"]}, "starter"),
 ])
 def test_bad_input_is_a_value_error_naming_the_argument(kwargs, named):
