@@ -276,3 +276,30 @@ def test_each_entrys_numerical_check_runs(n, tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     for k, code in enumerate(blocks):
         exec(compile(code, f"{PAGE_NAME}, entry {n}, block {k + 1}", "exec"), {"__name__": f"e{n}"})
+
+
+#: Entries issue 18 added: (the notebook that teaches it, a text of the teaching cell, the
+#: lecture's words the cell quotes).
+TAUGHT = {
+    12: ("04_dh_and_homogeneous.ipynb", "3. **$x$ 축 설정.**", "방향은 자유롭게 선택할 수"),
+    13: ("04_dh_and_homogeneous.ipynb", "$d_i$ 링크 오프셋(link offset)",
+         "한 링크를 따라 측정된 관절 축의 오프셋"),
+}
+
+
+@pytest.mark.parametrize("n", sorted(TAUGHT), ids=lambda n: f"e{n}")
+def test_the_new_entries_are_checked_and_quoted_where_taught(n):
+    """Oracle: the page and the notebook's stored cells. Entry n (issue 18: the parallel-axes
+    rule of DH step 3; the description of d_i) has a python check with asserts, and the cell
+    that teaches that part links to #e{n} and quotes the lecture's words it corrects."""
+    body = dict(entries()).get(n)
+    assert body is not None, f"entry {n} is missing"
+    blocks = re.findall(r"^```python\n(.*?)^```", body, flags=re.M | re.S)
+    assert blocks and all("assert " in b for b in blocks)
+    name, marker, quote = TAUGHT[n]
+    cells = json.loads((PAGE.parent / name).read_text(encoding="utf-8"))["cells"]
+    sources = ["".join(c["source"]) if isinstance(c["source"], list) else c["source"]
+               for c in cells if c["cell_type"] == "markdown"]
+    teaching = [s for s in sources if marker in s]
+    assert len(teaching) == 1, f"{name}: {len(teaching)} cells hold {marker!r}"
+    assert f"(errata.md#e{n})" in teaching[0] and quote in teaching[0]
