@@ -237,7 +237,7 @@ def _cmd_grade(args) -> int:
         text, ok = grader.grade_and_write(
             target, jobs=args.jobs, json_path=args.json, csv_path=args.csv,
             exercises=args.exercise, include_hidden=not args.no_hidden,
-            hidden_dir=args.hidden_dir, lang=lang)
+            hidden_dir=args.hidden_dir, lang=lang, similarity_report=args.similarity_report)
     except grader.IsolationError as exc:  # its own exit code: run_autograder reads it
         print(f"error: {exc}", file=sys.stderr)
         return grader.EXIT_REFUSED
@@ -513,9 +513,15 @@ def build_parser() -> argparse.ArgumentParser:
                    "STUDENT.json per submission in the folder PATH)")
     p.add_argument("--csv", metavar="PATH",
                    help="write the gradebook (student, total, max, one column per exercise, "
-                   "status, notes) to PATH")
+                   "status, flag, similarity for a folder, notes) to PATH")
     p.add_argument("--jobs", type=int, default=1, metavar="N",
                    help="for a folder: grade N submissions at a time (default 1)")
+    p.add_argument("--similarity-report", metavar="FILE.html",
+                   help="for a folder: also write the similarity report, an offline HTML page "
+                   "with every submission whose graded code is largely found in a classmate's "
+                   "or in the lab's own source (the gradebook's similarity column: the highest "
+                   "share and with whom) beside it, the shared code highlighted; it flags, it "
+                   "never changes a score")
     p.add_argument("--hidden-dir", metavar="DIR",
                    help="a folder of instructor check files, graded too (hidden checks)")
     p.add_argument("--no-hidden", action="store_true",

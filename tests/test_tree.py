@@ -25,6 +25,8 @@ PARSER_DEFAULTS = ("plots", "release", "gradescope")
 README_OUTPUTS = (
     "submissions/alice.ipynb",  # grade submissions/ …
     "grades.csv",  # grade … --csv grades.csv
+    "similar.html",  # grade … --similarity-report similar.html
+    "autograder-ex1.zip",  # gradescope --all
     "results.json",  # grade … --json results.json
     "rrr.png",  # render (MODEL.png in the working folder)
     "lock.png",  # render … --out lock.png

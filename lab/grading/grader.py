@@ -21,11 +21,17 @@ the notebook records in its metadata (``release`` writes ``{"kinematics_lab": {"
 else, for a ``.py`` or a notebook without that record, the ones it *defines*: the exercises all
 of whose functions it defines (the functions an exercise's checks call, read off the check files
 by :func:`exercise_functions`), else those of which it defines some, else all. The result says
-which, and why (:attr:`GradeResult.selection`).
+which, and why (:attr:`GradeResult.selection`). Official grading (:func:`grade_and_write` of a
+class folder, ``--json`` or ``--hidden-dir``; Gradescope's bundle) grades only the assignment
+the instructor names, never the one the file claims: only the named exercises' checks count
+(the maximum is theirs), and a file recorded for, or defining the functions of, another
+exercise is flagged (:func:`assignment_flag`, :attr:`GradeResult.flag`), never scored more.
 
 :func:`grade_class` grades many files in parallel (threads, each waiting on its own
-subprocesses). The reports, Gradescope's ``results.json`` and the gradebook are in
-:mod:`lab.grading.report`.
+subprocesses). A class run then compares the files' graded code with each other and with the
+lab's own modules (:mod:`lab.grading.similarity`: :attr:`GradeResult.similarity`, the
+gradebook's ``similarity`` column, ``--similarity-report``); that flags, it changes no score.
+The reports, Gradescope's ``results.json`` and the gradebook are in :mod:`lab.grading.report`.
 
 Language: the feedback is in the language ``lang`` names (``"ko"``, the default, or ``"en"``;
 ``python -m lab grade --lang``): the check run gets it as ``$LAB_LANG`` (:data:`lab.locale.ENV`),
@@ -169,6 +175,14 @@ class GradeResult:
     #: or the functions it defines; see :func:`assignment_flag`), in words; "" when it does
     #: not. The gradebook's ``flag`` column and a line of the feedback.
     flag: str = ""
+    #: The graded code as the grader extracted it (:attr:`lab.grading.source.Submission.source`),
+    #: for the class's similarity check; never shown to the student.
+    source: str = field(default="", repr=False)
+    #: The similarity check's result in a class run (:class:`lab.grading.similarity.Match`:
+    #: the highest share of this file's code found in a classmate's or the lab's own), under
+    #: the key ``similarity_key``; None when none was made. It flags; it never changes a score.
+    similarity: object | None = None
+    similarity_key: str = ""
 
     @property
     def score(self) -> float:
@@ -641,7 +655,8 @@ def _grade(submission_path, exercises, include_hidden, hidden_dir, limits, *, ch
     return GradeResult(submission=path, checks=results, dropped=dropped,
                        execution_time=time.monotonic() - start, error=error,
                        exercises=tuple(exercises) if exercises else None, selection=selection,
-                       broken=broken, excluded=excluded, lang=lang, flag=flag)
+                       broken=broken, excluded=excluded, lang=lang, flag=flag,
+                       source=getattr(submission, "source", ""))
 
 
 @contextmanager
@@ -849,8 +864,75 @@ def grade_and_write(submission, jobs: int = 1, json_path=None, csv_path=None,
         return _grade_and_write(submission, jobs, json_path, csv_path, lang, **options)
 
 
+def _check_outputs(outputs: Sequence[tuple[str, Path, bool]], submissions: Sequence[Path]
+                   ) -> None:
+    """Before grading: each output (what it is, its path, whether it is a folder) can be
+    written, and is none of the submissions. A file's folder must exist; a folder is created
+    where it is missing, inside a folder that exists. Raises :class:`GraderError` (what, the
+    path, the folder that fails and why) or ValueError (an output that is a submission, or a
+    file output that is a folder)."""
+    import errno
+
+    for what, out, is_folder in outputs:
+        with _doing(f"look at {what}", out):
+            exists = out.exists()
+            for sub in submissions:
+                if exists and sub.exists() and os.path.samefile(out, sub):
+                    raise ValueError(f"the output {str(out)!r} is the submission itself; give "
+                                     f"another path")
+            if exists and not is_folder and out.is_dir():
+                raise ValueError(f"{what} {str(out)!r} is a folder; give a file")
+            if exists and is_folder and not out.is_dir():
+                raise ValueError(f"{what} {str(out)!r} is a file; give a folder")
+            parent = out if is_folder and exists else out.parent
+            while is_folder and not parent.exists() and parent != parent.parent:
+                parent = parent.parent
+        if not parent.is_dir():
+            raise GraderError(os_error_text(f"write {what}", OSError(
+                errno.ENOENT, os.strerror(errno.ENOENT), str(parent)), out))
+        if not os.access(parent, os.W_OK | os.X_OK):
+            raise GraderError(os_error_text(f"write {what}", OSError(
+                errno.EACCES, os.strerror(errno.EACCES), str(parent)), out))
+
+
+def _similarity_module(required: bool):
+    """:mod:`lab.grading.similarity` when it can run here (it needs copydetect, of the
+    instructor's extra), else None; ``required`` (``--similarity-report``): a ValueError
+    saying what to install instead of None."""
+    import importlib
+
+    try:
+        importlib.import_module("copydetect")
+        similarity = importlib.import_module("lab.grading.similarity")
+    except ModuleNotFoundError as exc:
+        if required:
+            raise ValueError(f"--similarity-report needs the Python package {exc.name!r} (the "
+                             f"lab's instructor extra: pip install 'kinematics-lab[instructor]')"
+                             ) from None
+        return None
+    return similarity
+
+
+def _similarity_keys(paths: Sequence[Path]) -> list[str]:
+    """The similarity check's key of each submission: its file name (unique in its folder;
+    the gradebook's name where two folders share one), never one that starts as the lab's own
+    modules' keys do (``lab:``)."""
+    names = [p.name for p in paths]
+    if len(set(names)) < len(names):
+        names = report.student_names(paths)
+    return [f"./{n}" if n.startswith("lab:") else n for n in names]
+
+
+def _find_copies(similarity, results: Sequence[GradeResult], keys: Sequence[str],
+                 exercises) -> tuple[dict[str, str], dict]:
+    """({key: graded source} of the results that have one, find_copies' matches of them)."""
+    sources = {key: r.source for key, r in zip(keys, results, strict=True)
+               if r.error is None and r.source}
+    return sources, similarity.find_copies(sources, exercises=sorted(set(exercises)))
+
+
 def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
-                     **options) -> tuple[str, bool]:
+                     similarity_report=None, **options) -> tuple[str, bool]:
     target = Path(submission)
     csv_out = [Path(csv_path)] if csv_path else []
     with _doing("look at the submission", target):
@@ -858,17 +940,29 @@ def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
     if (is_dir or json_path or options.get("hidden_dir") is not None) \
             and not options.get("exercises"):
         raise ValueError(NAME_THE_ASSIGNMENT)
+    if similarity_report is not None and not is_dir:
+        raise ValueError("--similarity-report compares a class: give a folder of submissions")
     if is_dir:
         paths = submissions_in(target)
         folder = Path(json_path) if json_path else None
+        html = [Path(similarity_report)] if similarity_report is not None else []
+        _check_outputs([*(("the gradebook", p, False) for p in csv_out),
+                        *(("the results folder", p, True) for p in ([folder] if folder else [])),
+                        *(("the similarity report", p, False) for p in html)], paths)
+        similarity = _similarity_module(required=bool(html))
         json_out = {p: folder / f"{name}.json"
                     for p, name in zip(paths, report.student_names(paths), strict=True)} \
             if folder else {}
-        _remove_stale(csv_out + list(json_out.values()))
+        _remove_stale(csv_out + list(json_out.values()) + html)
         isolation = verify_isolation(True, siblings=paths, **options)
         start = time.monotonic()
         results = [replace(r, isolation=isolation)
                    for r in grade_class(paths, jobs=jobs, lang=lang, **options)]
+        if similarity is not None:  # it flags; it never changes a score
+            keys = _similarity_keys(paths)
+            sources, matches = _find_copies(similarity, results, keys, options["exercises"])
+            results = [replace(r, similarity=matches.get(key), similarity_key=key)
+                       for r, key in zip(results, keys, strict=True)]
         seconds = time.monotonic() - start
         if csv_path:
             with _doing("write the gradebook", csv_path):
@@ -879,18 +973,20 @@ def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
             for r, path in zip(results, paths, strict=True):
                 with _doing("write the results file", json_out[path]):
                     report.write_json_atomic(r.to_gradescope(), json_out[path])
+        for out in html:
+            with _doing("write the similarity report", out):
+                similarity.write_report(out, sources, matches,
+                                        exercises=sorted(set(options["exercises"])))
         text = report.format_class_summary(results, seconds, jobs)
+        if similarity is None:
+            text += "\n" + say("report.similarity_unavailable")
         return text, all(r.error is None for r in results)
     json_out = []
     if json_path:
         out = Path(json_path)
         json_out = [out / f"{target.stem}.json" if out.is_dir() else out]
-    for out in json_out + csv_out:
-        with _doing("compare the output with the submission", out):
-            same = out.exists() and target.exists() and os.path.samefile(out, target)
-        if same:
-            raise ValueError(f"the output {str(out)!r} is the submission itself; give another "
-                             f"path")
+    _check_outputs([*(("the results file", p, False) for p in json_out),
+                    *(("the gradebook", p, False) for p in csv_out)], [target])
     _remove_stale(json_out + csv_out)
     official = bool(json_out) or options.get("hidden_dir") is not None
     isolation = verify_isolation(official, **options)

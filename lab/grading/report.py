@@ -634,10 +634,11 @@ def gradebook_csv(results: Sequence[GradeResult]) -> str:
     An exercise a submission was not graded on (it is for another one) is an empty cell."""
     names = student_names([r.submission for r in results])
     exercises = exercises_of(results)
+    compared = any(getattr(r, "similarity_key", "") for r in results)
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["student", "total", "max", *(f"ex{n}" for n in exercises), "status", "flag",
-                "notes"])
+                *(["similarity"] if compared else []), "notes"])
     max_score = max((r.max_score for r in results), default=0.0)
     for name, r in zip(names, results, strict=True):
         graded = {c.exercise for c in r.checks}
@@ -646,8 +647,29 @@ def gradebook_csv(results: Sequence[GradeResult]) -> str:
         w.writerow([csv_cell(safe_name(name)),
                     format_points(r.score), format_points(r.max_score if r.checks else max_score),
                     *(per[n] for n in exercises), status_of(r, code=True),
-                    csv_cell(safe_text(getattr(r, "flag", ""))), csv_cell(notes_of(r))])
+                    csv_cell(safe_text(getattr(r, "flag", ""))),
+                    *([csv_cell(similarity_text(r))] if compared else []),
+                    csv_cell(notes_of(r))])
     return buf.getvalue()
+
+
+def similarity_text(result: GradeResult) -> str:
+    """The similarity check's verdict on ``result`` in the gradebook: the highest share of its
+    code found in another document (0-1) and that document, a classmate's file or
+    ``lab:<module>`` (``0.97 (alice.ipynb)``, ``1.00 (lab:rotations)``); "" when it was not
+    compared (it could not be graded)."""
+    match = getattr(result, "similarity", None)
+    if match is None:
+        return ""
+    partner = f" ({safe_name(match.partner)})" if match.partner else ""
+    return f"{match.score:.2f}{partner}"
+
+
+def _similar_note(result: GradeResult) -> str:
+    match = getattr(result, "similarity", None)
+    if match is None or not match.flagged:
+        return ""
+    return say("report.note_similar", similarity=similarity_text(result))
 
 
 def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: int) -> str:
@@ -658,7 +680,8 @@ def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: i
     lines = []
     for name, r in zip(names, results, strict=True):
         score = f"{format_points(r.score)}/{format_points(r.max_score)}"
-        note = notes_of(r)
+        note = "; ".join(n for n in (notes_of(r), getattr(r, "flag", "") and say(
+            "report.note_flagged"), _similar_note(r)) if n)
         lines.append(f"  {pad(name, width)}  {score:>9}  {status_of(r)}"
                      + (f" ({note})" if note else ""))
     graded = [r for r in results if not r.error]
@@ -677,5 +700,11 @@ def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: i
     errors = len(results) - len(graded)
     if errors:
         head += say("report.class_errors", count=errors)
+    flagged = sum(1 for r in results if getattr(r, "flag", ""))
+    if flagged:
+        head += say("report.class_flagged", count=flagged)
+    similar = sum(1 for r in results if getattr(getattr(r, "similarity", None), "flagged", False))
+    if similar:
+        head += say("report.class_similar", count=similar)
     sandbox = _isolation_lines(results[0]) if results else []
     return "\n".join([head + ".", *sandbox, *lines])

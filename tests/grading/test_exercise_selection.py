@@ -373,11 +373,11 @@ def test_a_self_check_infers_the_exercise_and_says_which(tmp_path, capsys):
     notebook (a single file, not official) keeps the inference: the swapped notebook is
     graded on exercise 6, the report says so, and nothing is flagged (no assignment named)."""
     path = hostile_files(tmp_path)["ex1_rotations.ipynb"]
-    result = grade(path)
-    assert result.exercises == (6,) and result.flag == ""
-    assert main(["grade", str(path)]) == 0
+    assert main(["grade", str(path)]) == 0  # the tables are right: full marks of exercise 6
     out = capsys.readouterr().out
     assert "Graded: exercise 6, as the notebook records in its metadata" in out
+    assert "Exercise 6  (12/12)" in out and "Exercise 1" not in out
+    assert "This file" not in out  # no flag: nothing was assigned
 
 
 @pytest.mark.parametrize("submission, assignment, flagged", [

@@ -502,7 +502,8 @@ def test_class_grading_writes_the_gradebook(checks, tmp_path, capsys, monkeypatc
     assert code == 0, out
     rows = list(csv.DictReader(gradebook.open()))
     assert [r["student"] for r in rows] == ["alice", "bob", "carol", "dave"]
-    assert list(rows[0]) == ["student", "total", "max", "ex1", "ex2", "status", "flag", "notes"]
+    assert list(rows[0]) == ["student", "total", "max", "ex1", "ex2", "status", "flag",
+                             "similarity", "notes"]
     totals = {r["student"]: (r["total"], r["max"], r["ex1"], r["ex2"], r["status"]) for r in rows}
     assert totals["alice"] == ("9", "9", "5", "4", "full marks")
     assert totals["bob"] == ("7", "9", "5", "2", "partial")
@@ -544,6 +545,87 @@ def test_colliding_names_get_distinct_stated_names(checks, tmp_path, capsys, mon
         assert f"  {name}  " in out, out
     names = report.student_names([Path("a/x.py"), Path("b/x.py"), Path("c/x.py~2.py")])
     assert names[:2] == ["x.py", "x.py~2"] and len(set(names)) == 3  # two folders: numbered
+
+
+def test_a_class_run_reports_similarity_and_never_changes_a_score(checks, tmp_path, capsys,
+                                                                  monkeypatch):
+    """Oracle: the fake checks' points (GOOD: 9/9; a file with no triple: 5 of 9) and the files
+    written here (issue 15, item 3): two copies of one file (one with renamed variables), a
+    file holding the lab's own rotations module, and an honest file written otherwise. Every
+    copy keeps its full marks; the gradebook's similarity column names each copy's partner (a
+    classmate's file, or lab:rotations), the honest file is below the threshold; the
+    --similarity-report page shows the flagged pairs; a file named like the lab's own keys
+    (lab:….py) is a classmate, not the lab."""
+    import importlib.resources
+
+    from lab.grading.similarity import THRESHOLD
+
+    monkeypatch.setattr(grader, "CHECKS_DIR", checks)
+    folder = tmp_path / "class"
+    own = GOOD + textwrap.dedent("""
+        def _orthonormal(vectors):
+            basis = []
+            for v in vectors:
+                w = np.array(v, dtype=float)
+                for b in basis:
+                    w = w - np.dot(w, b) * b
+                norm = np.linalg.norm(w)
+                if norm > 1e-12:
+                    basis.append(w / norm)
+            return np.array(basis)
+        """)
+    submission(folder, own, "alice.py")
+    submission(folder, own.replace("basis", "found").replace("norm", "size"), "lab:bob.py")
+    rotations = importlib.resources.files("lab").joinpath("rotations.py").read_text()
+    submission(folder, GOOD + "\n" + rotations.replace("from __future__ import annotations", ""),
+               "carol.py")
+    submission(folder, "def double(x):\n    import numpy\n    return numpy.array([x + x])\n",
+               "dave.py")
+    gradebook, page = tmp_path / "grades.csv", tmp_path / "similar.html"
+    assert main(["grade", str(folder), "--csv", str(gradebook), "--similarity-report",
+                 str(page), "--exercise", "1", "--exercise", "2", "--jobs", "2"]) == 0
+    rows = {r["student"]: r for r in csv.DictReader(gradebook.open())}
+    assert {k: rows[k]["total"] for k in rows} == {"alice": "9", "lab:bob": "9", "carol": "9",
+                                                   "dave": "5"}
+    similar = {k: rows[k]["similarity"] for k in rows}
+    assert similar["alice"].endswith(" (lab:bob.py)"), similar  # the file, not a module
+    assert similar["lab:bob"].endswith(" (alice.py)"), similar
+    assert similar["carol"].endswith(" (lab:rotations)"), similar
+    for name in ("alice", "lab:bob", "carol"):
+        assert float(similar[name].split()[0]) >= THRESHOLD, similar
+    assert float(similar["dave"].split()[0]) < THRESHOLD, similar
+    text = page.read_text(encoding="utf-8")
+    assert "alice.py" in text and "lab:rotations" in text and "<mark>" in text
+    assert "3 flagged as similar" in capsys.readouterr().out
+
+
+def test_output_paths_are_checked_before_grading(checks, tmp_path, monkeypatch, capsys):
+    """Oracle: the file system and a grade() that must not be called: a gradebook, a results
+    folder or a similarity report that cannot be written (a folder that does not exist, a
+    folder given for a file) stops a class run with exit 2 before any file is graded; a
+    similarity report of a single file is refused."""
+    monkeypatch.setattr(grader, "CHECKS_DIR", checks)
+    folder = tmp_path / "class"
+    good = submission(folder, GOOD, "alice.py")
+
+    def never(*args, **kwargs):
+        raise AssertionError("grading started")
+
+    monkeypatch.setattr(grader, "grade", never)
+    monkeypatch.setattr(grader, "verify_isolation", never)
+    missing = tmp_path / "no" / "such"
+    for option, value, message in [
+            ("--csv", missing / "g.csv", "could not write the gradebook"),
+            ("--similarity-report", missing / "s.html", "could not write the similarity report"),
+            ("--similarity-report", tmp_path, "is a folder"),
+            ("--json", good / "x", "could not write the results folder"),
+            ("--json", good, "is the submission itself")]:
+        assert main(["grade", str(folder), option, str(value), "--exercise", "1"]) == 2
+        err = capsys.readouterr().err
+        assert message in err and str(value) in err, err
+    assert main(["grade", str(good), "--similarity-report", str(tmp_path / "s.html"),
+                 "--exercise", "1"]) == 2
+    assert "compares a class" in capsys.readouterr().err
 
 
 def test_class_grading_reports_an_unreadable_file_and_goes_on(checks, tmp_path):
@@ -633,13 +715,23 @@ def test_a_py_that_does_not_parse_is_reported_first(checks, tmp_path):
 
 
 def test_the_instructor_solution_scores_full_marks():
-    """Oracle: the checks. The solution defines every exercise's functions, so it is graded on
-    every exercise that has checks, with full marks."""
+    """Oracle: the checks. The solution is graded on every exercise whose functions it defines,
+    with full marks; with the other reference solutions (solutions/*.py: ex78.py for the
+    motion exercises) every exercise that has checks is covered."""
+    from lab.grading.source import load_submission
+
+    table = grader.exercise_functions(grader.CHECKS_DIR)
+
+    def covered(path):
+        defined = set(load_submission(path).functions)
+        return {n for n, names in table.items() if names and names <= defined}
+
     result = grade(SOLUTION)
     failed = [(c.name, c.output) for c in result.checks if not c.passed]
     assert not failed, failed
     assert result.full_marks and result.max_score > 0
-    assert {c.exercise for c in result.checks} == set(grader.exercise_functions(grader.CHECKS_DIR))
+    assert {c.exercise for c in result.checks} == covered(SOLUTION)
+    assert set().union(*map(covered, SOLUTION.parent.glob("*.py"))) == set(table)
 
 
 def test_python_m_lab_grade_exit_codes(tmp_path):

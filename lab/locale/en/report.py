@@ -55,6 +55,13 @@ MESSAGES = {
                            "different exercises), median {median}%, {full} with full marks",
     "report.class_points": ": mean {mean}/{top}, median {median}, {full} with full marks",
     "report.class_errors": ", {count} could not be graded",
+    "report.note_flagged": "another exercise's file (see the flag column)",
+    "report.note_similar": "similar code: {similarity}",
+    "report.class_flagged": ", {count} flagged as another exercise's file",
+    "report.class_similar": ", {count} flagged as similar to another's code (the similarity "
+                            "column; --similarity-report shows the pairs)",
+    "report.similarity_unavailable": "Similarity not checked: it needs the Python package "
+                                     "copydetect (pip install 'kinematics-lab[instructor]').",
     # -- lab.grading.plugin: a check's feedback
     "report.input": "Input:",
     "report.expected": "Expected:",

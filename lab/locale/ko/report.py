@@ -54,6 +54,13 @@ MESSAGES = {
                            "중앙값 {median}%, 만점 {full}명",
     "report.class_points": ": 평균 {mean}/{top}, 중앙값 {median}, 만점 {full}명",
     "report.class_errors": ", 채점하지 못한 제출물 {count}개",
+    "report.note_flagged": "다른 연습의 파일 (flag 열 참고)",
+    "report.note_similar": "비슷한 코드: {similarity}",
+    "report.class_flagged": ", 다른 연습의 파일로 표시된 제출물 {count}개",
+    "report.class_similar": ", 다른 코드와 비슷하다고 표시된 제출물 {count}개 (similarity 열; "
+                            "--similarity-report로 두 코드를 나란히 볼 수 있습니다)",
+    "report.similarity_unavailable": "유사도를 검사하지 않았습니다: Python 패키지 copydetect가 "
+                                     "필요합니다 (pip install 'kinematics-lab[instructor]').",
     # -- lab.grading.plugin: 검사 하나의 피드백
     "report.input": "입력:",
     "report.expected": "기댓값:",
