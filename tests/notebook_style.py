@@ -428,10 +428,25 @@ def teaching_cells(nb) -> list[tuple[int, int]]:
         source = visible_source(cell)
         if not source.strip() or source.lstrip().startswith((SUMMARY_MARK, SELF_CHECK_MARK)):
             continue
-        skip = _string_lines(source)
+        if "solution" in _tags(cell):  # an exercise's 풀이 보기: only the after-deadline version
+            continue
+        skip = _string_lines(source) | _solution_lines(source)
         lines = [ln for n, ln in enumerate(source.splitlines()) if ln.strip() and n not in skip]
         found.append((k, len(lines)))
     return found
+
+
+def _solution_lines(source: str) -> set[int]:
+    """Line numbers (0-based) of an exercise's solution blocks but their first: the student
+    reads one stub line there (lab.grading.release), the instructor the solution."""
+    inside, begin = set(), None
+    for n, line in enumerate(source.splitlines()):
+        if re.match(r"^\s*#+\s*BEGIN SOLUTION\s*$", line):
+            begin = n
+        elif re.match(r"^\s*#+\s*END SOLUTION\s*$", line) and begin is not None:
+            inside.update(range(begin + 1, n + 1))
+            begin = None
+    return inside
 
 
 #: Idioms a first-year does not read, kept out of teaching cells (issue 18).
@@ -441,3 +456,44 @@ HARD_IDIOMS = ("einsum", "moveaxis", "np.angle(np.exp(", ".mT", "swapaxes")
 def hard_idioms(nb) -> list[str]:
     return [f"cell {k}: {idiom}" for k, _ in teaching_cells(nb)
             for idiom in HARD_IDIOMS if idiom in nb.cells[k].source]
+
+
+#: Particle pairs that change with the word's last sound: (after a final consonant, after a
+#: vowel); 으로/로 takes 로 after ㄹ too.
+PARTICLE_PAIRS = (("이", "가"), ("을", "를"), ("은", "는"), ("과", "와"), ("으로", "로"))
+
+
+def _has_final_consonant(syllable: str) -> tuple[bool, bool]:
+    """(has a final consonant, that consonant is ㄹ) of a Hangul syllable."""
+    final = (ord(syllable) - 0xAC00) % 28
+    return final != 0, final == 8
+
+
+def particle_mismatches(text: str, terms) -> list[str]:
+    """Each glossary term followed by the wrong form of a particle ("이름표이" for "이름표가",
+    "이름표을" for "이름표를"): the form is fixed by the term's last syllable."""
+    found = []
+    for term in terms:
+        last = term.rstrip()[-1:]
+        if not ("가" <= last <= "힣"):
+            continue
+        consonant, rieul = _has_final_consonant(last)
+        for with_c, with_v in PARTICLE_PAIRS:
+            if with_c == "으로":
+                wrong = "으로" if (not consonant or rieul) else "로"
+            else:
+                wrong = with_v if consonant else with_c
+            for m in re.finditer(re.escape(term) + re.escape(wrong) + r"(?=[\s.,;:!?)\"']|$)",
+                                 text):
+                found.append(text[m.start():m.end()])
+    return found
+
+
+def glossary_terms(glossary_text: str) -> list[str]:
+    """The terms (first column) of the glossary's table, "…을 중심으로" aside."""
+    terms = []
+    for line in glossary_text.splitlines():
+        cols = [c.strip() for c in line.strip().strip("|").split("|")]
+        if line.startswith("| ") and cols[0] not in ("용어", "") and not cols[0].startswith("…"):
+            terms.append(cols[0])
+    return terms

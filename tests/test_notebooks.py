@@ -224,12 +224,16 @@ def test_each_prediction_is_real(path):
 
 @pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=_id)
 def test_notebook_uses_the_glossarys_terms_with_particles_attached(path):
-    """Oracle: notebooks/용어.md (its column of words not to use) and Korean spacing: no
-    forbidden variant outside quotations, and no particle written apart from the Latin word,
-    number, code or math before it ("MuJoCo 는"), in markdown, strings and comments."""
+    """Oracle: notebooks/용어.md (its column of words not to use, its terms) and Korean
+    spelling: no forbidden variant outside quotations, no particle written apart from the
+    Latin word, number, code or math before it ("MuJoCo 는"), and no term followed by the
+    particle's wrong form ("이름표이" for "이름표가"), in markdown, strings and comments."""
     nb = nbformat.read(path, as_version=4)
     assert not style.notebook_glossary_slips(nb, _variants())
     assert not style.notebook_detached_particles(nb)
+    terms = style.glossary_terms(GLOSSARY.read_text(encoding="utf-8"))
+    assert not [hit for _, text, _ in style.korean_texts(nb)
+                for hit in style.particle_mismatches(text, terms)]
 
 
 @pytest.mark.parametrize("path", LOCALE_KO, ids=lambda p: p.name)
@@ -238,6 +242,8 @@ def test_korean_messages_use_the_glossarys_terms_with_particles_attached(path):
     text = path.read_text(encoding="utf-8")
     assert not style.glossary_slips(text, _variants(), prose=False)
     assert not style.detached_particles(text)
+    terms = style.glossary_terms(GLOSSARY.read_text(encoding="utf-8"))
+    assert not style.particle_mismatches(text, terms)
 
 
 @pytest.mark.parametrize("path", ALL_NOTEBOOKS, ids=_id)
@@ -291,6 +297,8 @@ def test_the_issue_18_measures_can_fail():
     assert not style.glossary_slips('강의의 "야코비안" 은 인용', variants)
     assert len(style.detached_particles("MuJoCo 는 $B_0$ 의 q = 0 에서")) == 3
     assert not style.detached_particles("MuJoCo는 $B_0$의 원점, 이 행렬")
+    terms = ["이름표", "공구 점"]
+    assert style.particle_mismatches("이름표이 하나, 이름표를, 공구 점으로", terms) == ["이름표이"]
     english = new_notebook(cells=[new_code_cell("x = 1  # the position of the point")])
     assert style.comment_hangul_share(english)[0] == 0.0
     english.cells[0].source = "x = 1  # 점의 위치"
