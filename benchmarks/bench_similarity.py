@@ -17,6 +17,7 @@ Run with ``python benchmarks/bench_similarity.py``.
 from __future__ import annotations
 
 import itertools
+import os
 import statistics
 import subprocess
 import sys
@@ -126,7 +127,6 @@ def print_distribution(found) -> None:
 
 _CLASS_RUN = """
 import sys, time
-t0 = time.perf_counter()
 sys.path.insert(0, {corpus!r})
 from similarity_corpus import SOLUTIONS, WRONG, disguise
 base = [p.read_text() for p in SOLUTIONS if p.stem != "ex78"]
@@ -135,27 +135,34 @@ for k, wrong in enumerate((WRONG * 2)[:47]):
     sources[f"student{{k:02d}}.py"] = disguise(base[k % len(base)] + wrong.read_text(), seed=k)
 for k in range(3):
     sources[f"twin{{k}}.py"] = sources["student00.py"]
-t1 = time.perf_counter()
+t1, c1 = time.perf_counter(), time.process_time()
 from lab.grading.similarity import find_copies, write_report
 matches = find_copies(sources, exercises=[1, 2, 3, 4, 5, 6])
-t2 = time.perf_counter()
+t2, c2 = time.perf_counter(), time.process_time()
 write_report({report!r}, sources, matches, exercises=[1, 2, 3, 4, 5, 6])
-t3 = time.perf_counter()
+t3, c3 = time.perf_counter(), time.process_time()
 flagged = sum(m.flagged for m in matches.values())
-print(f"{{len(sources)}} {{t2 - t1:.2f}} {{t3 - t2:.2f}} {{flagged}}")
+print(len(sources), t2 - t1, c2 - c1, t3 - t2, c3 - c2, flagged)
 """
 
 
 def class_run(report: Path) -> None:
+    """Time find_copies and write_report on a class of 50 in a fresh process: wall-clock
+    seconds and the process's CPU seconds (what they cost on an idle core; the wall clock
+    also counts the other processes on this shared machine)."""
     code = _CLASS_RUN.format(corpus=str(ROOT / "tests" / "grading"), report=str(report))
-    t0 = time.perf_counter()
+    load = os.getloadavg()[0]
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
                          check=True).stdout.split()
-    total = time.perf_counter() - t0
-    n, find, write, flagged = int(out[0]), float(out[1]), float(out[2]), int(out[3])
-    print(f"a class of {n} (exercises 1-6, whole files), fresh process: find_copies {find:.2f} s "
-          f"(imports and starter code included), write_report {write:.2f} s, process "
-          f"{total:.2f} s in all (target < 10 s); {flagged} flagged")
+    n, flagged = int(out[0]), int(out[5])
+    find, find_cpu, write, write_cpu = map(float, out[1:5])
+    print(f"a class of {n} (exercises 1-6, whole files; 47 built from 3 solutions, so nearly "
+          f"all flag), fresh process, imports and starter code included:")
+    print(f"  find_copies {find:.2f} s wall, {find_cpu:.2f} s CPU; write_report {write:.2f} s "
+          f"wall, {write_cpu:.2f} s CPU")
+    print(f"  similarity adds {find + write:.2f} s wall ({find_cpu + write_cpu:.2f} s CPU) "
+          f"to the class run: target < 10 s; load average {load:.1f} on "
+          f"{os.cpu_count()} cores; {flagged} flagged")
 
 
 def main() -> None:

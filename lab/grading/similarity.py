@@ -46,10 +46,8 @@ from __future__ import annotations
 import ast
 import html
 import importlib.resources
-import io
 import keyword
 import re
-import tokenize
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -187,42 +185,45 @@ class _Code:
     ends: tuple[int, ...]
 
 
-_SKIPPED_TOKENS = {tokenize.NL, tokenize.COMMENT, tokenize.INDENT, tokenize.DEDENT,
-                   tokenize.ENCODING, tokenize.ENDMARKER}
-_STRING_TOKENS = {tokenize.STRING} | {getattr(tokenize, name) for name in
-                                      ("FSTRING_START", "FSTRING_MIDDLE", "FSTRING_END")
-                                      if hasattr(tokenize, name)}
+# A token of ast.unparse's output: a string (with its prefix), a number, a name, a line's end,
+# or one character of an operator (an operator of several characters comes out as the same
+# text). ast.unparse writes one logical line per line and no comments, so a newline outside a
+# string ends a statement; indentation and blanks are left out.
+_STRING = (r"(?:[rRbBuUfF]{1,2})?(?:'{3}(?:\\.|[^\\])*?'{3}|\"{3}(?:\\.|[^\\])*?\"{3}"
+           r"|'(?:\\.|[^'\\\n])*'|\"(?:\\.|[^\"\\\n])*\")")
+_NUMBER = (r"0[xXoObB][0-9a-fA-F_]+"
+           r"|(?:[0-9][0-9_]*\.?[0-9_]*|\.[0-9][0-9_]*)(?:[eE][+-]?[0-9][0-9_]*)?[jJ]?")
+_TOKEN = re.compile(f"(?P<string>{_STRING})|(?P<number>{_NUMBER})|(?P<name>[^\\W\\d]\\w*)"
+                    r"|(?P<newline>\n\s*)|(?P<blank>[ \t]+)|(?P<op>\S)")
 
 
 def _tokenized(text: str, chosen: set[str], aliases: Mapping[str, str]) -> _Code:
-    """``text`` as fingerprinted: a name the document chose becomes ``V``, an imported alias
-    the module it names, a string ``S``, a statement's end ``;``; other tokens stay (keywords,
-    operators, numbers, the library's and the graded functions' names); layout goes."""
-    lines = text.splitlines(keepends=True)
-    line_start = [0]
-    for line in lines:
-        line_start.append(line_start[-1] + len(line))
+    """``text`` (ast.unparse's output) as fingerprinted: a name the document chose becomes
+    ``V``, an imported alias the module it names, a string ``S``, a statement's end ``;``;
+    other tokens stay (keywords, operators, numbers, the library's and the graded functions'
+    names); layout goes."""
     out, starts, ends = [], [], []
-    previous = None
-    for tok in tokenize.generate_tokens(io.StringIO(text).readline):
-        if tok.type in _SKIPPED_TOKENS:
-            continue
-        if tok.type == tokenize.NAME and not keyword.iskeyword(tok.string):
-            piece = "V" if tok.string in chosen else aliases.get(tok.string, tok.string)
-        elif tok.type in _STRING_TOKENS:
-            if previous in _STRING_TOKENS:
-                continue  # an f-string's parts, or implicitly joined strings: one S
+    for match in _TOKEN.finditer(text):
+        kind, begin, end = match.lastgroup, match.start(), match.end()
+        if kind == "name":
+            name = match.group()
+            piece = name if keyword.iskeyword(name) else \
+                "V" if name in chosen else aliases.get(name, name)
+        elif kind == "string":
             piece = "S"
-        elif tok.type == tokenize.NEWLINE:
-            piece = ";"
+        elif kind == "newline":
+            piece, end = ";", begin + 1
+        elif kind == "blank":
+            continue
         else:
-            piece = tok.string
-        previous = tok.type
-        begin = line_start[tok.start[0] - 1] + tok.start[1]
-        end = line_start[tok.end[0] - 1] + tok.end[1]
+            piece = match.group()
         out.append(piece)
         starts += [begin] * len(piece)
         ends += [end] * len(piece)
+    if not out or out[-1] != ";":
+        out.append(";")  # the last statement's end
+        starts.append(len(text))
+        ends.append(len(text))
     return _Code(text, "".join(out), tuple(starts), tuple(ends))
 
 
@@ -261,8 +262,8 @@ def _code(source: str, keep: frozenset[str] = frozenset()) -> _Code:
                           if not isinstance(node, ast.Import | ast.ImportFrom | ast.Pass)]
         pieces = [_tokenized(text, chosen, aliases) for text in statements]
         return _joined(sorted(pieces, key=lambda piece: (piece.tokens, piece.text)))
-    except (SyntaxError, ValueError, RecursionError, MemoryError, SystemError,
-            tokenize.TokenError):  # SystemError: python/cpython#106905 (see AST_LOCK)
+    except (SyntaxError, ValueError, RecursionError, MemoryError, SystemError):
+        # SystemError: python/cpython#106905 (see lab.grading.source.AST_LOCK)
         return _raw(source)
 
 
