@@ -64,7 +64,7 @@ def isolation_overhead() -> None:
     print("one worker start + one call, median of 15 (the isolation's cost):")
     bare = worker_start("")
     print(f"  no layers (rlimits only):      {bare * 1e3:6.1f} ms")
-    for label, layers in (("uid", "uid"), ("landlock", "landlock"),
+    for label, layers in (("uid", "uid"), ("landlock", "landlock"), ("seccomp", "seccomp"),
                           ("every layer this machine has", None)):
         t = worker_start(layers)
         print(f"  {label + ':':30s} {t * 1e3:6.1f} ms  (+{(t - bare) * 1e3:5.1f} ms)")

@@ -22,28 +22,40 @@ layers, each applied where the machine allows it and listed in :attr:`StudentPro
 - ``landlock(abi=N)`` (:mod:`.landlock`; Linux >= 5.13, any user, Docker without extra
   capabilities): reads limited to the allow-list, writes to the scratch, no ``execve``, no
   TCP, no signals or abstract sockets outside the sandbox;
+- ``seccomp`` (:mod:`.seccomp`; Linux on x86-64 or aarch64, any user, Docker): no process
+  (fork, vfork, clone without ``CLONE_THREAD``, clone3), no program, no socket, no signal to
+  another process, no ptrace or io_uring. Threads work. One process then holds the whole
+  submission, so ``RLIMIT_AS`` bounds its memory and nothing of it can outlive the worker;
 - ``setuid`` (:mod:`.permissions`; the grader is root, as on Gradescope): a uid of its own per
   worker, which reads only what is world-readable;
 - ``hidden_paths``, ``private_tmp``, ``pid_namespace``, ``no_network`` (:mod:`.namespaces`;
   root with ``CAP_SYS_ADMIN``, which Docker's default profile withholds): the lab covered in its
   own mount namespace, private size-limited ``/tmp``, ``/var/tmp``, ``/dev/shm``, process 1 of
   its own PID namespace with its own ``/proc``, no network;
-- ``rlimits``, ``no_new_privs``, ``pdeathsig`` (everywhere): CPU, memory, file size and
-  process limits; setuid binaries gain nothing; the worker dies with the grader.
+- ``rlimits``, ``no_new_privs``, ``pdeathsig`` (everywhere): CPU, memory, file size, open
+  files and process limits; setuid binaries gain nothing; the worker dies with the grader.
 
 The layers are an argument; :mod:`lab.grading.probe` is the proof: before official grading a
-worker started exactly like a student's tries to read canaries, and the grader refuses when
-one is readable. :data:`LAYERS_ENV` narrows the layers (to test that refusal).
+worker started exactly like a student's tries to read canaries and every channel out (signals,
+sockets, the network, fork, descriptors left open), and the grader refuses when one is open.
+:data:`LAYERS_ENV` narrows the layers and :data:`LANDLOCK_ABI_ENV` caps Landlock's ABI (to
+test that refusal).
 
 Always, whatever the layers: a separate interpreter run by path (``python -I -S -B
 worker.py``), a scrubbed environment (``PATH=/usr/bin:/bin``, ``HOME``/``TMPDIR`` the scratch,
-one BLAS thread), a fresh scratch folder deleted on close and watched for size
-(:attr:`Limits.disk_bytes`), its own session and process group killed as a whole on a timeout,
-a crash and on close, a wall-clock timeout per call (the function then fails fast), and a
-sweep for processes that outlive the call (this process is a child subreaper; leftovers of the
-sandbox uid, session or environment token are killed and reaped). The worker drops its
-privileges itself, after importing numpy and before compiling the student's code (see
-``worker.py``).
+one BLAS thread), every descriptor closed but the protocol's before Landlock, a fresh scratch
+folder deleted on close, its own session and process group killed as a whole on a timeout, a
+crash and on close, a wall-clock timeout per call (the function then fails fast). A watchdog
+thread, from start to close, every 50 ms: accounts the disk the submission holds where it is
+spent (the scratch tree, folders the student made unlistable opened up first, and the files
+its processes hold open outside it, deleted ones included, by ``/proc/<pid>/fd``) and stops
+it for good past :attr:`Limits.disk_bytes`, or when it writes while the file system has less
+than that free; and records the worker's descendants by the kernel's record
+(``/proc/<pid>/task/*/children``). The sweep on close kills those, the sandbox uid's processes
+and the session's, and reaps what was re-parented here (this process is a child subreaper);
+nothing the student can change (an environment variable) decides what is the sandbox's. The
+worker drops its privileges itself, after importing numpy and before compiling the student's
+code (see ``worker.py``).
 
 **Only plain data crosses back**: the worker accepts only ``float``, ``int``, ``bool``, numpy
 scalars, lists and tuples of those and ndarrays (read through the base class; numeric dtypes
@@ -60,9 +72,13 @@ What cannot be isolated
   world-readable stays readable to the sandbox uid (the probe then refuses official grading
   unless the secrets are locked away, as the Gradescope bundle does); as a normal user without
   Landlock there is no isolation at all, and the probe says so.
-- Without a private ``/tmp`` the student may write its scratch folder up to
-  :attr:`Limits.disk_bytes` (checked every 50 ms, so a fast disk may briefly hold more), and,
-  without Landlock, ``/tmp`` itself.
+- Without a private ``/tmp`` the quota is accounted every 50 ms (and at every call), so a fast
+  disk may briefly hold more than :attr:`Limits.disk_bytes` (at most what one process writes
+  in 50 ms: each file is bounded by :attr:`Limits.file_bytes`, open files by
+  :attr:`Limits.open_files`); without Landlock the student may also write ``/tmp`` itself.
+- Without seccomp (another machine; the probe then refuses official grading) the memory and
+  process limits are per process, and a process that escapes within one watchdog tick is
+  found only by the sandbox uid (as root) or its session.
 - CPU time is limited per process; threads left running after a call use the CPU until the
   worker is restarted or closed.
 - One worker serves all calls of a :class:`StudentProcess`: state a function leaves behind is

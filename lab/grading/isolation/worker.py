@@ -14,10 +14,14 @@ are then pointed at ``/dev/null``, so the student's prints go nowhere).
    as root, enters new namespaces where allowed (``namespaces.py``: a private mount namespace
    with the lab covered and a private ``/tmp``, no network, and a PID namespace whose first
    process, a fork, carries on while the parent waits outside); sets ``no_new_privs``;
-   imports numpy; restricts itself with Landlock to the allow-list (``landlock.py``: the
-   standard library without ``site-packages``, numpy, the shared libraries, the scratch);
-   drops to the unprivileged uid (as root); and answers ``{"phase": "setup", ...}`` with the
-   measures that took effect. Any failure so far is the grader's, not the student's: the
+   imports numpy; takes the folder numpy came from off ``sys.path`` and closes every
+   descriptor but the protocol's and the standard library's aliases (an open folder stays
+   listable under Landlock); restricts itself with Landlock to the allow-list
+   (``landlock.py``: the standard library without ``site-packages``, numpy, the shared
+   libraries, the scratch); drops to the unprivileged uid (as root); limits its open files;
+   installs the seccomp filter (``seccomp.py``: no process, program, socket or signal to
+   another process); and answers ``{"phase": "setup", ...}`` with the measures that took
+   effect. Any failure so far is the grader's, not the student's: the
    worker prints a traceback to its stderr (a log the trusted side reads) and exits with
    status 3.
 3. It imports the source as module ``submission`` and answers ``{"phase": "import", "ok": ...}``
