@@ -302,4 +302,4 @@ def test_the_new_entries_are_checked_and_quoted_where_taught(n):
                for c in cells if c["cell_type"] == "markdown"]
     teaching = [s for s in sources if marker in s]
     assert len(teaching) == 1, f"{name}: {len(teaching)} cells hold {marker!r}"
-    assert f"(errata.md#e{n})" in teaching[0] and quote in teaching[0]
+    assert f"({PAGE_NAME}#e{n})" in teaching[0] and quote in teaching[0]
