@@ -80,9 +80,9 @@ def ellipsoid_geom(centre, J, scale: float = 1.0, rgba=ELLIPSOID_RGBA,
     size = np.maximum(scale * sigma, MIN_SEMI_AXIS)
     rgba = _vector(rgba, "rgba", 4)
     fmt = " ".join
-    return (f'<geom name="{name}" type="ellipsoid" pos="{fmt(f"{x:.12g}" for x in centre)}" '
-            f'quat="{fmt(f"{x:.12g}" for x in _quat_wxyz(U))}" '
-            f'size="{fmt(f"{x:.12g}" for x in size)}" rgba="{fmt(f"{x:g}" for x in rgba)}" '
+    return (f'<geom name="{name}" type="ellipsoid" pos="{fmt(f"{x:.17g}" for x in centre)}" '
+            f'quat="{fmt(f"{x:.17g}" for x in _quat_wxyz(U))}" '
+            f'size="{fmt(f"{x:.17g}" for x in size)}" rgba="{fmt(f"{x:g}" for x in rgba)}" '
             f'contype="0" conaffinity="0"/>')
 
 
@@ -153,13 +153,14 @@ def _font(size: int):
 
 def side_by_side(scenes, titles=None, columns: int | None = None, width: int = 800,
                  height: int = 600, labels: bool = True, background: str = "light",
-                 camera=None) -> np.ndarray:
+                 camera=None, joint_axes: bool = False) -> np.ndarray:
     """One picture of several MuJoCo renders in a grid: ``scenes`` is a list of ``(model, q)``
     (a model as :func:`lab.notebook.show_render` takes it, a lab model name included, and
     one configuration), drawn in that
     order, row by row, ``columns`` per row (default: 2 for 2 or 4 scenes, else up to 3), each
     ``width`` × ``height`` px with its title (``titles``: one string per scene, Hangul
-    allowed) written at its top left, a thin grey line between two pictures. One camera for
+    allowed) written at its top left, a thin grey line between two pictures; ``labels``,
+    ``background`` and ``joint_axes`` as for :func:`lab.render.render`. One camera for
     all (:func:`lab.render.covering_camera` of the first model over every q; ``camera``: a
     dict of its options), so the pictures compare. Scenes of one and the same model are
     drawn in one OpenGL context. Returns the (rows·height, columns·width, 3) uint8 image."""
@@ -184,7 +185,7 @@ def side_by_side(scenes, titles=None, columns: int | None = None, width: int = 8
         raise ValueError("scenes: each q must be one configuration (a 1-D array)")
     cam = covering_camera(sims[0], qs, **(camera or {}))
     options = dict(width=width, height=height, labels=labels, background=background,
-                   camera=cam)
+                   camera=cam, joint_axes=bool(joint_axes))
     if same:
         images = render_sequence(sims[0], qs, **options)
     else:
