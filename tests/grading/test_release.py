@@ -221,14 +221,20 @@ def test_every_graded_function_is_still_defined_and_raises_not_implemented(name,
 def test_other_cells_are_byte_identical_and_solution_cells_differ_only_in_the_blocks(
         name, released):
     """Oracle: the instructor notebook, read here. The student version is the instructor's
-    cells less its solution cells, each reveal followed by one folded answer cell; a reveal
-    is the instructor's source less its opening answer comment, under a title line, its input
-    hidden; every other cell is byte-identical, except for the solution blocks."""
+    cells less its solution cells; a reveal is the instructor's source (less its answer
+    comment, if it opens with one) under a title line, its input hidden, and an answer comment
+    becomes one new folded answer cell after it; every other cell is byte-identical, except for
+    the solution blocks."""
     instructor, student = read(EXERCISES_DIR / name), read(released[name])
+    ids = {c.get("id") for c in instructor.cells}
     kept = [c for c in instructor.cells if not is_solution_cell(c)]
-    shown = [c for c in student.cells if "answer" not in tags(c)]
+    shown = [c for c in student.cells if c.get("id") in ids]
+    added = [k for k, c in enumerate(student.cells) if c.get("id") not in ids]
     assert len(kept) == len(shown)
-    assert len(student.cells) - len(shown) == len(reveals(instructor))  # one answer per reveal
+    moved = [k for k in reveals(instructor) if answer_comment(instructor.cells[k].source)[0]]
+    assert len(added) == len(moved)  # one answer cell per answer comment
+    for k in added:
+        assert "answer" in tags(student.cells[k]) and k - 1 in reveals(student)
     assert (student.nbformat, student.nbformat_minor) == (instructor.nbformat,
                                                           instructor.nbformat_minor)
     # stored clean (kernelspec, language_info), plus the exercise the notebook is for
@@ -237,11 +243,10 @@ def test_other_cells_are_byte_identical_and_solution_cells_differ_only_in_the_bl
     revealing = {id(instructor.cells[k]) for k in reveals(instructor)}
     changed = 0
     for k, (a, b) in enumerate(zip(kept, shown, strict=True)):
-        if id(a) in revealing:
-            lines, rest = answer_comment(a.source)
-            assert lines, f"{name}: cell {k}: the reveal opens without its answer comment"
-            title, body = b.source.split("\n", 1)
-            assert title.startswith("#@title ") and body == rest, f"{name}: cell {k}"
+        if id(a) in revealing:  # input hidden under a title line, the answer comment moved
+            _, rest = answer_comment(a.source)
+            body = b.source if rest.startswith("#@title") else b.source.split("\n", 1)[1]
+            assert b.source.startswith("#@title ") and body == rest, f"{name}: cell {k}"
             assert b.metadata["jupyter"]["source_hidden"] is True
             assert b.metadata["cellView"] == "form"
             continue
@@ -658,17 +663,28 @@ def answers_left(nb, forbidden: set[str]) -> list[str]:
     return found
 
 
+def answer_after(nb, k) -> str | None:
+    """The folded answer (markdown tagged ``answer``) right after the reveal at ``k``."""
+    cell = nb.cells[k + 1] if k + 1 < len(nb.cells) else None
+    return cell.source if cell is not None and "answer" in tags(cell) else None
+
+
 def test_the_instructor_notebooks_hold_the_answers_the_test_looks_for():
-    """Oracle: the instructor notebooks themselves: 17 reveals open with an answer comment
-    (ex1 3, ex2 4, ex3 2, ex4 2, ex5 3, ex6 3), ex6's solution cell calls chain_from_model, and
-    every notebook has solution-only names; so the walks below have something to find."""
+    """Oracle: the instructor notebooks themselves: 17 reveals (ex1 3, ex2 4, ex3 2, ex4 2,
+    ex5 3, ex6 3), each with its input hidden and its answer in a folded markdown cell right
+    after it (or an answer comment that release moves there); ex6's solution cell calls
+    chain_from_model, and every notebook has solution-only names; so the walks below have
+    something to find."""
     counts = {}
-    for name in GRADED:
+    for name in list(GRADED)[:6]:  # ex1 … ex6 (issue 15's count); later exercises alike below
         nb = read(EXERCISES_DIR / name)
-        counts[name] = sum(bool(answer_comment(nb.cells[k].source)[0]) for k in reveals(nb))
+        counts[name] = len(reveals(nb))
+        for k in reveals(nb):
+            assert answer_after(nb, k) or answer_comment(nb.cells[k].source)[0], (name, k)
+            assert nb.cells[k].metadata.get("jupyter", {}).get("source_hidden"), (name, k)
         assert solution_only_names(nb), name
         assert answers_left(nb, solution_only_names(nb)), name
-    assert list(counts.values()) == [3, 4, 2, 2, 3, 3, 0, 0]  # ex7, ex8: no answer comment
+    assert list(counts.values()) == [3, 4, 2, 2, 3, 3]
     ex6 = read(EXERCISES_DIR / "ex6_frame_assignment.ipynb")
     assert any(extraction_calls(c.source) for _, c in code_cells(ex6) if is_solution_cell(c))
     assert {"chain_from_model", "reveal_dh_parameters"} <= solution_only_names(ex6)
@@ -685,12 +701,14 @@ def test_no_released_code_cell_gives_an_answer_away(name, released):
 
 @pytest.mark.parametrize("name", GRADED)
 def test_each_reveal_is_folded_and_its_answer_follows_it_folded(name, released):
-    """Oracle: the instructor's answer comments, read here with a regex. In the student
+    """Oracle: the instructor's answers (its folded answer cells, or its answer comments read
+    here with a regex). In the student
     version each predict prompt is followed by its reveal, input hidden (JupyterLab's
     source_hidden, Colab's form view), then by a markdown cell whose only content is a
     ``<details>`` block holding that answer's words; no answer cell anywhere else."""
     instructor, student = read(EXERCISES_DIR / name), read(released[name])
-    expected = [answer_comment(instructor.cells[k].source)[0] for k in reveals(instructor)]
+    expected = [answer_comment(instructor.cells[k].source)[0] or [answer_after(instructor, k)]
+                for k in reveals(instructor)]
     got = []
     for k in reveals(student):
         reveal, answer = student.cells[k], student.cells[k + 1]
@@ -739,8 +757,7 @@ def test_the_solutions_release_keeps_solutions_answers_and_solution_cells(tmp_pa
         instructor, after = read(EXERCISES_DIR / name), read(tmp_path / "after" / name)
         assert [cell_json(c) for c in after.cells] == [cell_json(c) for c in instructor.cells]
         assert after.metadata["kinematics_lab"] == {"exercise": exercise}
-        left = answers_left(after, solution_only_names(instructor))
-        assert len([x for x in left if "답" in x]) == len(reveals(instructor))
+        assert all(answer_after(after, k) for k in reveals(instructor))  # the answers
         assert solution_only_names(instructor) <= set().union(
             *(names(c.source) for _, c in code_cells(after)))
     ex6 = read(tmp_path / "after" / "ex6_frame_assignment.ipynb")
