@@ -1,0 +1,276 @@
+"""One test per promise of the probe: each canary and channel, opened alone, is named and refused.
+
+Each test opens exactly one leak with a test double of the layer that blocks it: a wrapper
+around the real worker (``lab/grading/isolation/worker.py``, loaded as a module) that adds one
+path to Landlock's allow-list, lets one system call through seccomp, keeps one descriptor open
+or copies the grader's token into the worker's environment. Everything else is the real
+sandbox (Landlock and seccomp; no uid layer and no namespaces, so that the one change is all
+that opens the leak, whoever runs the tests).
+
+Oracles: the double's single change (what it opens is known: one file; a folder and what is
+beneath it; one system call and the channels that need it, as Landlock's ABI rules say), and
+the grader's rule: official grading (:func:`lab.grading.grader.verify_isolation`, which every
+official form calls) refuses, naming it. Without any change the same sandbox is isolated.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+import pytest
+
+from lab.grading import grader
+from lab.grading.isolation import landlock, probe, sandbox
+from lab.grading.isolation.sandbox import LANDLOCK_ABI_ENV, LAYERS_ENV
+
+pytestmark = pytest.mark.skipif(landlock.abi_version() < 1, reason="this kernel has no Landlock")
+
+TOKEN = "lab-test-canary-token-5f1c"
+
+WRAPPER = """\
+import importlib.util, os
+CFG = {cfg!r}
+spec = importlib.util.spec_from_file_location("lab_worker", {worker!r})
+worker = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(worker)
+load = worker._load_sibling
+
+def _load(name):
+    module = load(name)
+    if name == "seccomp":
+        for call in CFG.get("allow", ()):
+            module._REFUSED.pop(call, None)
+        module._SIGNALS = tuple(s for s in module._SIGNALS if s not in CFG.get("allow", ()))
+        if "fork" in CFG.get("allow", ()):
+            module._CLONE_THREAD = 0xFFFFFFFF  # every clone passes the thread test
+            module._REFUSED.pop("vfork", None)
+    if name == "landlock":
+        restrict = module.restrict
+
+        def _restrict(read=(), write=(), abi=None):
+            return restrict(read=[*read, *CFG.get("read", ())],
+                            write=[*write, *CFG.get("write", ())], abi=abi)
+
+        module.restrict = _restrict
+    return module
+
+worker._load_sibling = _load
+if CFG.get("fd"):
+    os.set_inheritable(os.open(CFG["fd"], os.O_RDONLY | os.O_DIRECTORY), True)
+    worker._close_inherited = lambda keep: None
+os.environ.update(CFG.get("env", {{}}))
+worker.main()
+"""
+
+
+@pytest.fixture
+def world(monkeypatch):
+    """A hidden-checks folder and a classmate (both world-readable, under /tmp), the grader's
+    token known, the layers Landlock and seccomp only."""
+    folder = Path(tempfile.mkdtemp(prefix="lab-test-canaries-"))
+    try:
+        folder.chmod(0o755)
+        hidden = folder / "hidden"
+        hidden.mkdir(mode=0o755)
+        (hidden / "test_secret.py").write_text("ANSWER = 42\n")
+        classmate = folder / "bob.py"
+        classmate.write_text("def rot_x(a):\n    return a\n")
+        monkeypatch.setenv(LAYERS_ENV, "landlock,seccomp")
+        monkeypatch.setenv(probe.CANARY_ENV, TOKEN)
+        monkeypatch.delenv(LANDLOCK_ABI_ENV, raising=False)
+        yield folder, hidden, classmate
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def _double(monkeypatch, folder: Path, **cfg) -> None:
+    wrapper = folder / "worker.py"
+    wrapper.write_text(WRAPPER.format(cfg=cfg, worker=str(sandbox.WORKER)))
+    wrapper.chmod(0o644)
+    monkeypatch.setattr(sandbox, "WORKER", wrapper)
+
+
+def _official(monkeypatch, hidden, classmate):
+    """verify_isolation(official=True), with the probe's result kept; (result, refusal)."""
+    seen = []
+    real = probe.run_probe
+
+    def keep(*args, **kwargs):
+        seen.append(real(*args, **kwargs))
+        return seen[-1]
+
+    monkeypatch.setattr(probe, "run_probe", keep)
+    try:
+        grader.verify_isolation(True, siblings=[classmate], hidden_dir=hidden)
+    except grader.IsolationError as exc:
+        return seen[-1], str(exc)
+    return seen[-1], None
+
+
+def _canary(hidden, classmate, what: str) -> probe.Canary:
+    found = [c for c in probe.canaries(grader.CHECKS_DIR, hidden, [classmate], TOKEN)
+             if c.what == what]
+    assert len(found) == 1, f"no canary {what!r} here"
+    return found[0]
+
+
+def _beneath(path: str, folder: str) -> bool:
+    return Path(path).resolve().is_relative_to(Path(folder).resolve())
+
+
+def test_the_sandbox_of_these_tests_is_isolated_without_a_double(world, monkeypatch):
+    _, hidden, classmate = world
+    result, refusal = _official(monkeypatch, hidden, classmate)
+    assert result.isolated and refusal is None, result.leaks
+    assert {"seccomp"} <= set(result.measures)
+
+
+_FILES = ["a file of the lab package", "a check", "the hidden check test_secret.py",
+          "an instructor notebook", "the git objects", "a classmate's submission",
+          "the grader's /proc cmdline", "the grader's /proc environ"]
+_FOLDERS = ["the checks folder", "the hidden checks folder", "the grader's site-packages"]
+_WRITES = ["the grader's site-packages (for writing)", "the lab's folder (for writing)"]
+
+
+@pytest.mark.parametrize("what", _FILES + _FOLDERS + _WRITES)
+def test_each_file_canary_opened_alone_is_named_and_refused(what, world, monkeypatch):
+    """The double allows one path: a file leaks alone; a folder leaks with what is beneath it
+    (its files are readable too), nothing else."""
+    folder, hidden, classmate = world
+    canary = _canary(hidden, classmate, what)
+    kind = "write" if what in _WRITES else "read"
+    _double(monkeypatch, folder, **{kind: [canary.target]})
+    result, refusal = _official(monkeypatch, hidden, classmate)
+    named = f"{canary.what} ({canary.target})"
+    assert named in result.leaks, result.leaks
+    others = [c for c in probe.canaries(grader.CHECKS_DIR, hidden, [classmate], TOKEN)
+              if f"{c.what} ({c.target})" in result.leaks and c != canary]
+    assert all(_beneath(c.target, canary.target) for c in others), result.leaks
+    if what in _FILES:
+        assert result.leaks == (named,)
+    assert refusal is not None and refusal.startswith("refusing official grading")
+    assert named in refusal
+
+
+@pytest.mark.parametrize("what", ["the grader's site-packages (through an open descriptor)",
+                                  "the checks folder (through an open descriptor)"])
+def test_a_folder_left_open_is_named_and_refused(what, world, monkeypatch):
+    folder, hidden, classmate = world
+    canary = _canary(hidden, classmate, what)
+    _double(monkeypatch, folder, fd=canary.target)
+    result, refusal = _official(monkeypatch, hidden, classmate)
+    assert result.leaks == (f"{canary.what} ({canary.target})",)
+    assert refusal is not None and canary.what in refusal
+
+
+def test_a_worker_that_inherits_the_graders_environment_is_named_and_refused(world,
+                                                                             monkeypatch):
+    """The token is in the grader's environment before any worker starts (the test sets it;
+    run_probe sets it otherwise); a worker given that environment, not a scrubbed one, is
+    caught."""
+    folder, hidden, classmate = world
+    _double(monkeypatch, folder, env={probe.CANARY_ENV: TOKEN})
+    result, refusal = _official(monkeypatch, hidden, classmate)
+    assert result.leaks == (f"the grader's environment ({TOKEN})",)
+    assert refusal is not None and "the grader's environment" in refusal
+
+
+def _channels(abi: int) -> dict[str, set[str]]:
+    """What each system call let through opens, by Landlock's ABI rules (4: TCP; 6: signal
+    and abstract-socket scoping); path sockets, UDP and fork Landlock never covers."""
+    sockets = {"a UNIX socket of the grader's (a path)", "a UDP port of the grader's loopback"}
+    if abi < 6:
+        sockets.add("an abstract UNIX socket of the grader's")
+    if abi < 4:
+        sockets.add("a TCP port of the grader's loopback")
+    return {"fork": {"a process of its own (fork)"},
+            "socket": sockets,
+            "kill": {"a signal to the grader (kill)"} if abi < 6 else set()}
+
+
+@pytest.mark.parametrize("abi", [5, None])
+@pytest.mark.parametrize("call", ["fork", "socket", "kill"])
+def test_each_system_call_let_through_opens_its_channels_and_is_refused(call, abi, world,
+                                                                         monkeypatch):
+    folder, hidden, classmate = world
+    if abi is not None:
+        if landlock.abi_version() <= abi:
+            pytest.skip("the kernel's Landlock ABI must be newer than the one simulated")
+        monkeypatch.setenv(LANDLOCK_ABI_ENV, str(abi))
+    expected = _channels(abi or landlock.abi_version())[call]
+    _double(monkeypatch, folder, allow=[call])
+    result, refusal = _official(monkeypatch, hidden, classmate)
+    named = {leak if leak.endswith("(fork)") else leak.rsplit(" (", 1)[0]
+             for leak in result.leaks}  # without the address
+    assert named == expected, result.leaks
+    assert (refusal is None) == (not expected)
+    if expected:
+        assert "refusing official grading" in refusal
+
+
+def test_a_file_reaching_the_graders_tmp_is_named_and_refused(world, monkeypatch):
+    folder, hidden, classmate = world
+    _double(monkeypatch, folder, write=["/tmp"])
+    result, refusal = _official(monkeypatch, hidden, classmate)
+    assert any(leak.startswith("the grader's /tmp (for writing) (/tmp/lab-probe-")
+               for leak in result.leaks), result.leaks
+    others = [leak for leak in result.leaks if not leak.startswith("the grader's /tmp")]
+    assert all("(/tmp/" in leak for leak in others), others  # beneath /tmp: the fixture's
+    assert refusal is not None and "the grader's /tmp" in refusal
+
+
+def test_only_the_real_content_counts_through_run_probe(world, monkeypatch):
+    """The digest rule: the hidden check made readable, but the trusted side expecting other
+    bytes (as when a /proc path names another process), is no leak."""
+    folder, hidden, classmate = world
+    target = str(hidden / "test_secret.py")
+    _double(monkeypatch, folder, read=[target])
+    real = probe.Canary.expected
+    monkeypatch.setattr(probe.Canary, "expected",
+                        lambda self: real(self) + 1 if self.target == target else real(self))
+    result = probe.run_probe(grader.CHECKS_DIR, hidden, [classmate])
+    assert result.isolated, result.leaks
+
+
+@pytest.mark.parametrize("worker", ["import os; os._exit(0)\n", "raise SystemExit(3)\n"])
+def test_a_probe_that_cannot_run_is_refused(worker, world, monkeypatch):
+    folder, hidden, classmate = world
+    broken = folder / "worker.py"
+    broken.write_text(worker)
+    broken.chmod(0o644)
+    monkeypatch.setattr(sandbox, "WORKER", broken)
+    result, refusal = _official(monkeypatch, hidden, classmate)
+    assert result.error and not result.isolated
+    assert refusal is not None and refusal.startswith(
+        "refusing official grading: the sandbox could not be verified here")
+    assert grader.verify_isolation(False, siblings=[classmate]).isolated is False
+
+
+def test_isolated_means_no_error_and_no_leak():
+    assert probe.ProbeResult(("seccomp",), (), 5).isolated
+    assert not probe.ProbeResult(("seccomp",), (), 5, error="it broke").isolated
+    assert not probe.ProbeResult(("seccomp",), ("a check (x)",), 5).isolated
+
+
+@pytest.mark.parametrize("measures, absent", [
+    (("landlock(abi=7)", "seccomp", "setuid", "pid_namespace"), []),
+    (("landlock(abi=7)", "seccomp", "setuid"), ["namespaces"]),
+    (("landlock(abi=5)", "seccomp", "setuid"), ["Landlock ABI 6", "namespaces"]),
+    (("landlock(abi=5)", "seccomp", "setuid", "pid_namespace"), []),
+    (("seccomp", "setuid", "pid_namespace"), ["Landlock ("]),
+    (("landlock(abi=7)", "setuid", "pid_namespace"), ["seccomp"]),
+    (("landlock(abi=7)", "seccomp", "pid_namespace"), ["the unprivileged uid"]),
+    ((), ["Landlock (", "seccomp", "the unprivileged uid", "namespaces"]),
+])
+def test_missing_names_exactly_the_absent_layers(measures, absent):
+    """Oracle: the layers' definitions (the uid layer exists only for a root grader; ABI 6 is
+    needed only without a PID namespace, which covers signals and abstract sockets)."""
+    if os.geteuid() != 0:
+        absent = [a for a in absent if a != "the unprivileged uid"]
+    missing = probe.ProbeResult(measures, (), 1).missing()
+    assert len(missing) == len(absent), missing
+    for name, line in zip(absent, missing, strict=True):
+        assert line.startswith(name), (name, line)
