@@ -573,7 +573,8 @@ def grade_table(student, cases, func: str, model, *, tol: float = 1e-6, seed: in
         note = mistake = None
         if not ok and k == verdict.frame:
             mistake = say("assignment.mistake", reason=verdict.reason)
-            note = say("assignment.first_wrong", k=k, prev=k - 1, tol=f"{tol:g}")
+            before = "B_1" if k == 2 else f"B_1 … B_{k - 1}"   # the frames before, all right
+            note = say("assignment.first_wrong", k=k, before=before, tol=f"{tol:g}")
             if verdict.expected_row is not None:  # the row to fix, never a corrected one
                 r = verdict.expected_row[0]
                 note += say("assignment.row", r=r, prev=r - 1, yours=_row_text(rows[r - 1]))

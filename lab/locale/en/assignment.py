@@ -33,7 +33,7 @@ MESSAGES = {
     "assignment.input": "{func}(): frame B_{k} on joint {k}'s axis",
     "assignment.unusable": "Your table cannot be checked: {error}",
     "assignment.mistake": "{reason}.",
-    "assignment.first_wrong": "B_{k} is the first wrong frame (B_1 … B_{prev} are right; "
+    "assignment.first_wrong": "B_{k} is the first wrong frame (right before it: {before}; "
                               "tolerance {tol} on positions and directions).",
     "assignment.row": " The row to fix is row {r} (α_{prev}, a_{prev}, d_{r}, θ_{r}): yours is "
                       "{yours}.",

@@ -36,7 +36,7 @@ MESSAGES = {
     "assignment.input": "{func}(): 관절 {k}의 축 위의 좌표계 B_{k}",
     "assignment.unusable": "DH 표를 검사할 수 없습니다: {error}",
     "assignment.mistake": "{reason}.",
-    "assignment.first_wrong": "처음으로 틀린 좌표계는 B_{k}입니다(B_1 … B_{prev}는 맞음; "
+    "assignment.first_wrong": "처음으로 틀린 좌표계는 B_{k}입니다({before}까지는 맞음; "
                               "위치와 방향의 허용 오차 {tol}).",
     "assignment.row": " 고칠 곳은 {r}행 (α_{prev}, a_{prev}, d_{r}, θ_{r})입니다: 제출한 행은 "
                       "{yours}입니다.",
