@@ -59,7 +59,9 @@ without the repository, and optionally a zip of it (``DIR.zip``, holding ``DIR/`
       01_rotations.ipynb ...             the lecture notebooks, notebooks/0*.ipynb, outputs stripped
       exercises/ex1_rotations.ipynb ...  the student versions, as release writes them
       exercises/RULES.md                 the exercises' shared rules page (if present)
-      kinematics_lab-<version>-py3-none-any.whl   the lab, built from the source checkout
+      kinematics_lab-<version>-py3-none-any.whl   the lab, built from the source checkout, as a
+                                         student build (:func:`student_wheel`: no check marked
+                                         hidden; the README says how many there are)
 
 The layout mirrors ``notebooks/``, so the notebooks' relative links (``errata.md`` from a lecture
 notebook, ``../errata.md`` and ``RULES.md`` from an exercise) resolve in the repository and in
