@@ -9,7 +9,7 @@ STAMP  := $(VENV)/.installed
 export MPLBACKEND := Agg
 export MUJOCO_GL ?= egl
 
-.PHONY: demo test lint bench clean
+.PHONY: demo test lint bench mutation clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -41,5 +41,41 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_grade.py
 	$(BIN)/python benchmarks/bench_jacobian.py
 
+# Mutation testing with mutmut ([tool.mutmut] in pyproject.toml): one module, with the test files
+# that test it, in a fresh mutants/ copy of the tree. Slow (minutes), so neither `make test` nor CI
+# runs it. `make mutation MODULE=lab/grading/source.py`; MUTATION_TESTS='tests/…' sets the test
+# files (needed for a module not listed below), FUNCTIONS='x_strip*' runs only the mutants of
+# some functions (mutmut's names: x_<function>, xǁ<Class>ǁ<method>). Then every mutant that
+# was not killed: `$(BIN)/mutmut results`; one's diff: `$(BIN)/mutmut show NAME`.
+MODULE ?= lab/grading/plugin.py
+FUNCTIONS ?= *
+MUTATION_TESTS_lab/grading/plugin.py := tests/grading/test_scoring.py
+MUTATION_TESTS_lab/grading/source.py := tests/grading/test_source.py
+MUTATION_TESTS_lab/grading/probe.py := tests/grading/test_probe.py
+MUTATION_TESTS_lab/assignment.py := tests/test_assignment.py tests/test_assignment_rules.py
+MUTATION_TESTS_lab/extract.py := tests/test_extract.py
+MUTATION_TESTS ?= $(MUTATION_TESTS_$(MODULE))
+
+# mutmut reads its settings once, from pyproject.toml; the module and its tests are set on them
+# here, before its command line runs.
+define MUTMUT_RUN
+import sys
+from mutmut import configuration
+module, tests, names = sys.argv[1:]
+settings = configuration.config()
+settings.only_mutate = [module]
+settings.pytest_add_cli_args_test_selection = tests.split()
+from mutmut.__main__ import cli
+cli(["run", names])
+endef
+export MUTMUT_RUN
+
+mutation: $(STAMP)
+	@test -f "$(MODULE)" && test -n "$(MUTATION_TESTS)" || \
+	  { echo "make mutation: MODULE=$(MODULE) is no file, or has no test files: set MUTATION_TESTS"; exit 2; }
+	rm -rf mutants
+	$(BIN)/python -c "$$MUTMUT_RUN" "$(MODULE)" "$(MUTATION_TESTS)" \
+	  "$(subst /,.,$(basename $(MODULE))).$(FUNCTIONS)"
+
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache
+	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache mutants
