@@ -67,7 +67,12 @@ def test_korean_is_the_default_and_env_and_use_switch(monkeypatch):
     with use("ko"):
         assert current() == "ko"
     assert current() == "en"
-    assert say("locale.example", lang="ko", name="q").startswith("q")
+    # lang= wins over $LAB_LANG: the Korean text, which is not the English one
+    korean = say("locale.example", lang="ko", name="q")
+    assert korean == catalog("ko")["locale.example"].format(name="q")
+    assert korean != say("locale.example", name="q")
+    with use("ko"):
+        assert say("locale.example", lang="en", name="q") == "q is an example"
 
 
 def test_a_bad_language_names_the_argument(monkeypatch):
@@ -91,3 +96,57 @@ def test_import_is_light():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, timeout=60)
     assert out.stdout.strip() == "[]"
+
+
+def _message_keys(path: Path) -> list[str]:
+    """The literal keys of the ``MESSAGES = {…}`` of an area module, as written (a dict literal
+    keeps only the last of two equal keys, so the module's dict cannot tell)."""
+    import ast
+
+    for node in ast.parse(path.read_text(encoding="utf-8")).body:
+        target = node.target if isinstance(node, ast.AnnAssign) else (
+            node.targets[0] if isinstance(node, ast.Assign) else None)
+        if isinstance(target, ast.Name) and target.id == "MESSAGES":
+            assert isinstance(node.value, ast.Dict), path
+            return [k.value for k in node.value.keys if isinstance(k, ast.Constant)]
+    raise AssertionError(f"{path}: no MESSAGES")
+
+
+@pytest.mark.parametrize("lang", locale.LANGS)
+def test_no_key_is_written_twice_in_an_area(lang):
+    """Oracle: the source of each area module: every key of its MESSAGES literal once."""
+    for path in sorted((LAB / "locale" / lang).glob("*.py")):
+        if path.name == "__init__.py":
+            continue
+        keys = _message_keys(path)
+        assert keys, path
+        assert sorted(k for k in set(keys) if keys.count(k) > 1) == [], path
+
+
+def test_a_key_defined_in_two_areas_is_refused(tmp_path, monkeypatch):
+    """Oracle: catalog's docstring (the union of the areas' MESSAGES): two areas defining one
+    key would make one of them silently lost, so building the catalog fails, naming the key.
+    A language package of two areas is made here and put in the place of lab.locale.en."""
+    import sys
+    import types
+
+    for area in ("aaa", "bbb"):
+        (tmp_path / f"{area}.py").write_text(
+            f"MESSAGES = {{'{area}.own': '{area}', 'aaa.shared': 'from {area}'}}\n",
+            encoding="utf-8")
+    fake = types.ModuleType("lab.locale.en")
+    fake.__path__ = [str(tmp_path)]
+    catalog.cache_clear()
+    monkeypatch.setitem(sys.modules, "lab.locale.en", fake)
+    try:
+        with pytest.raises(RuntimeError, match=r"message 'aaa\.shared' is defined twice"):
+            catalog("en")
+        (tmp_path / "bbb.py").write_text("MESSAGES = {'bbb.own': 'bbb'}\n", encoding="utf-8")
+        for name in ("lab.locale.en.aaa", "lab.locale.en.bbb"):
+            sys.modules.pop(name, None)
+        catalog.cache_clear()
+        assert catalog("en") == {"aaa.own": "aaa", "aaa.shared": "from aaa", "bbb.own": "bbb"}
+    finally:
+        for name in ("lab.locale.en.aaa", "lab.locale.en.bbb"):
+            sys.modules.pop(name, None)
+        catalog.cache_clear()

@@ -352,3 +352,154 @@ def test_predicates_earn_youdens_j():
     one_class.classify(True, want=True, func="p")
     with pytest.raises(ValueError, match="both classes"):
         one_class.credit()
+
+
+# ---------------------------------------------------------------------------- when answers differ
+# Oracle for all of these: the module doc's rule. A value case earns only when its function also
+# passed a case whose answer differs, i.e. when no one result (the constant that a function
+# ignoring its input returns) can pass both; a correct function passes cases of many answers and
+# keeps every point. Each pair is scored in both orders (the rule is about the pair).
+
+
+def _pair_credit(first, second, tol_first: float = 1e-6, tol_second: float = 1e-6) -> F:
+    """The credit of two passed value cases of one function, answers ``first`` and ``second``
+    (a key as a check passes it: a string, an array, None, anything else), in this order."""
+    cases = Cases()
+    cases.check(True, func="f", key=first, tol=tol_first)
+    cases.check(True, func="f", key=second, tol=tol_second)
+    return cases.credit()
+
+
+def _differ_both_ways(first, second, tol_first: float = 1e-6, tol_second: float = 1e-6) -> bool:
+    """Whether the two answers differ (credit 2) or are one answer (credit 0), the same both
+    ways round."""
+    ab = _pair_credit(first, second, tol_first, tol_second)
+    ba = _pair_credit(second, first, tol_second, tol_first)
+    assert ab == ba and ab in (0, 2), (first, second, ab, ba)
+    return ab == 2
+
+
+@pytest.mark.parametrize("first, second, differ", [
+    ("raises", "raises", False),      # one behaviour: always raising passes both
+    ("raises", "returns", True),
+    ("raises", np.zeros(3), True),    # a string differs from every array
+    ("0.0", 0.0, True),               # … even one that reads as the number
+    ("", "", False),                  # the empty string is a string like any other
+    ("", np.zeros(0), True),
+    (None, None, False),              # no answer given twice: one answer
+    (None, "raises", True),
+    (None, np.zeros(2), True),
+    (None, "None", True),
+])
+def test_string_and_missing_answers(first, second, differ):
+    assert _differ_both_ways(first, second) is differ
+
+
+@pytest.mark.parametrize("first, second, differ", [
+    ([1.0], [1.0, 1.0], True),          # one result cannot have both shapes (no broadcasting)
+    ([1.0], [[1.0]], True),
+    (np.eye(3), np.eye(3).ravel(), True),
+    (np.zeros((2, 3)), np.zeros((2, 3)), False),
+    ([], [], False),                    # one empty answer: returning [] passes both
+    ([], np.zeros((0, 3)), True),       # empty, of two shapes
+    ([], [0.0], True),
+    (np.zeros((0, 3)), np.zeros((0, 3)), False),
+])
+def test_shapes_and_empty_answers(first, second, differ):
+    assert _differ_both_ways(np.asarray(first, dtype=float),
+                             np.asarray(second, dtype=float)) is differ
+
+
+@pytest.mark.parametrize("first, second, differ", [
+    ([np.nan], [np.nan], False),        # returning NaN passes both: one answer
+    ([np.nan], [1.0], True),
+    ([np.nan], [0.0], True),
+    ([np.inf], [np.inf], False),
+    ([np.inf], [-np.inf], True),
+    ([np.inf], [1e308], True),
+    ([np.inf, 1.0], [np.inf, 1.0], False),
+    ([np.inf, 1.0], [np.inf, 2.0], True),
+    ([np.nan, 1.0], [np.nan, 1.0], False),
+    ([np.nan, 1.0], [1.0, np.nan], True),
+    ([1.0, 2.0], [1.0, np.inf], True),
+])
+def test_non_finite_answers(first, second, differ):
+    assert _differ_both_ways(np.array(first), np.array(second)) is differ
+
+
+@pytest.mark.parametrize("first, second, differ", [
+    # the largest entrywise difference counts, against each answer's largest entry
+    ([0.0, 0.0], [0.0, 3e-6], True),
+    ([0.0, 0.0], [1.5e-6, 1.5e-6], False),
+    ([0.0, 100.0], [1e-4, 100.0], False),   # scale 100 (the largest entry): 2e-4 apart is one
+    ([0.0, 100.0], [3e-4, 100.0], True),
+    ([-100.0], [-100.00015], False),        # the size is |k|: negative answers scale too
+    ([-100.0], [-100.00025], True),
+    ([1e-3], [1e-3 + 1.5e-6], False),       # below 1 the tolerance stays absolute
+    ([1e-3], [1e-3 + 2.5e-6], True),
+    ([[1.0, -5.0], [2.0, 3.0]], [[1.0, -5.0], [2.0, 3.0 + 1.1e-5]], True),
+    ([[1.0, -5.0], [2.0, 3.0]], [[1.0, -5.0], [2.0, 3.0 + 0.9e-5]], False),
+])
+def test_finite_answers_differ_beyond_both_scaled_tolerances(first, second, differ):
+    assert _differ_both_ways(np.array(first), np.array(second)) is differ
+
+
+def test_each_case_brings_its_own_tolerance_at_its_own_scale():
+    """Answers 1 (tolerance 0.9) and 3 (tolerance 0.1): a result within 0.9·1 of 1 and within
+    0.1·3 of 3 exists only if 3 − 1 ≤ 0.9 + 0.3, false; with the tolerances the other way round
+    it is 0.1 + 0.9·3 = 2.8 ≥ 2: one result (2.1) passes both."""
+    one, three = np.array([1.0]), np.array([3.0])
+    assert _differ_both_ways(one, three, tol_first=0.9, tol_second=0.1)
+    assert not _differ_both_ways(one, three, tol_first=0.1, tol_second=0.9)
+    assert not _differ_both_ways(one, three, tol_first=0.0, tol_second=2 / 3)  # 2 ≤ 0 + 2
+    assert _differ_both_ways(one, three, tol_first=0.0, tol_second=0.66)
+
+
+def test_keys_are_compared_as_float_arrays_or_as_text():
+    """Oracle: the module doc (``key`` defaults to ``expected``; an answer is a float array, or
+    its text when it is no array). Lists, tuples, ints and arrays of one value are one answer;
+    a key that is no array of numbers is compared by its text."""
+    assert not _differ_both_ways([1, 2], np.array([1.0, 2.0]))
+    assert not _differ_both_ways((1, 2), [1.0, 2.0])
+    assert not _differ_both_ways(("a", 1), ("a", 1))
+    assert _differ_both_ways(("a", 1), ("a", 2))
+    assert _differ_both_ways([[1.0], [1.0, 2.0]], [[1.0], [1.0, 3.0]])  # ragged: text
+    cases = Cases()
+    cases.check(True, func="f", expected=np.array([1.0]), got=np.array([1.0]))
+    cases.check(True, func="f", expected=np.array([2.0]), got=np.array([2.0]))
+    assert cases.credit() == 2                              # the expected values are the keys
+    cases = Cases()
+    cases.check(True, func="f", expected=np.array([1.0]), key="same")
+    cases.check(True, func="f", expected=np.array([2.0]), key="same")
+    assert cases.credit() == 0                              # an explicit key wins
+
+
+def test_a_constant_earns_nothing_on_answers_keyed_by_text_nan_or_empty():
+    """A function that always raises, always returns NaN or always returns [] passes exactly
+    the cases whose answer is that; it fails the others. None of its passes earn."""
+    for constant, others in [("raises", [np.zeros(3), np.ones(3)]),
+                             (np.array([np.nan]), [np.array([0.0]), np.array([1.0])]),
+                             (np.zeros(0), [np.zeros(2), np.ones(2)]),
+                             (None, [np.zeros(1), "raises"])]:
+        cases = Cases()
+        for _ in range(3):
+            cases.check(True, func="f", key=constant)
+        for other in others:
+            cases.check(False, func="f", key=other)
+        assert (cases.credit(), cases.total) == (0, 5), constant
+        assert "3 passed cases of f() earn nothing" in cases.feedback()
+
+
+def test_a_correct_function_is_credited_every_case_whatever_its_keys():
+    """A correct function passes cases of many answers: text, NaN, inf, empty, arrays of
+    several shapes; every pass counts, and nothing is said about uncredited cases."""
+    keys = ["raises", None, np.array([np.nan]), np.array([np.inf]), np.zeros(0), np.zeros(3),
+            np.eye(3), np.array([1.0]), np.array([1.0 + 1e-3])]
+    cases = Cases()
+    for key in keys:
+        cases.check(True, func="f", key=key)
+    assert cases.credit() == len(keys)
+    assert "earn" not in cases.feedback()
+    # two passes of one answer still count when a third answer was right
+    cases.check(True, func="f", key="raises")
+    assert cases.credit() == len(keys) + 1
