@@ -50,6 +50,8 @@ def test_the_lecture_notebooks_exist():
         "03_minimal_coordinates.ipynb",
         "04_dh_and_homogeneous.ipynb",
         "05_rrr_case_study.ipynb",
+        "06_velocity_jacobian.ipynb",
+        "07_inverse_kinematics.ipynb",
     ]
 
 
