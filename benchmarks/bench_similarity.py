@@ -4,8 +4,9 @@
   independently written code (the grader's solution corpora, in three styles, against each
   other and against the lab's modules; the one-mistake files of different exercises) against
   constructed copies (a solution with every name renamed and its functions shuffled, the lab's
-  modules pasted the same way, identical copies), for whole files and for each exercise's
-  part. A pair's score is the share of the first document's code found in the second.
+  modules pasted the same way, identical copies), for whole files, for each exercise's part,
+  and for each part inside the exercise's released notebook code (as a student hands it in).
+  A pair's score is the share of the first document's own code found in the second.
 - the time similarity adds to a class run: :func:`find_copies` and :func:`write_report` on
   50 submissions (the solutions and the wrong-file corpus appended to them, each disguised
   differently, three of them identical), in a fresh process (imports and the starter code
@@ -18,6 +19,7 @@ from __future__ import annotations
 
 import itertools
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -61,13 +63,21 @@ def distribution() -> dict[str, list[tuple[float, str]]]:
         "copy: identical": [],
         "copy: the lab's module pasted, renamed and reordered": [],
     }
-    for n in (None, *everything):
+    starter = similarity.starter_code(everything)
+    # each exercise's part alone, the whole files, and each part in the exercise's notebook
+    # (the released starter code around it, as a student hands it in)
+    runs = [(n, "") for n in (None, *everything)] + [(n, starter[n] + "\n") for n in starter]
+    for n, given in runs:
         exercises = everything if n is None else (n,)
         names = frozenset().union(*(functions[e] for e in exercises))
-        where = "whole file" if n is None else f"ex{n}"
+        where = "whole file" if n is None else f"ex{n}" + (" in its notebook" if given else "")
         sources = {k: part(v, names) for k, v in solutions.items()}
         sources = {k: v for k, v in sources.items() if any(f"def {f}(" in v for f in names)}
-        copies = {f"copy of {k}": disguise(v, keep=names, seed=len(k)) for k, v in sources.items()}
+        # a copier keeps the names the notebook's own code calls (or it stops working)
+        kept = names | set(re.findall(r"[A-Za-z_]\w*", given))
+        copies = {f"copy of {k}": given + disguise(v, keep=kept, seed=len(k))
+                  for k, v in sources.items()}
+        sources = {k: given + v for k, v in sources.items()}
         docs = similarity._documents({**sources, **copies, "twin": sources.get("solution", "")},
                                      exercises, None)
         for a, b in itertools.permutations(sources, 2):

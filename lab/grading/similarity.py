@@ -33,11 +33,13 @@ constants; :func:`starter_code`), and the fingerprints that more than half of th
 (at least :data:`COMMON_MIN` submissions: MOSS's ``-m``), code that every student writes the
 same way or was given.
 
-A submission's **score** is the largest share of its own (non-boilerplate) code found in one
-other document: a classmate's submission or one of the lab's modules that hold the reference
-implementations (:data:`LAB_MODULES`, read from the installed package); a document shorter
-than :data:`MIN_TOKENS` counts as that long. 1.0 means all of it; a copy scores near 1 against
-its source, whatever it renamed or reordered. :data:`THRESHOLD` is where a score is flagged.
+A submission's **score** is the largest share of its own code found in one other document: a
+classmate's submission or one of the lab's modules that hold the reference implementations
+(:data:`LAB_MODULES`, read from the installed package). Its own code is the characters of its
+tokens that its fingerprints cover and no left-out k-gram does; the share is the part of them
+in code the other document has too (a document with less than :data:`MIN_TOKENS` of its own
+counts as that long). 1.0 means all of it; a copy scores near 1 against its source, whatever
+it renamed or reordered. :data:`THRESHOLD` is where a score is flagged.
 It flags; it never changes a grade.
 """
 
@@ -48,7 +50,6 @@ import html
 import importlib.resources
 import keyword
 import re
-from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import cache, lru_cache
@@ -60,15 +61,17 @@ __all__ = ["COMMON_MIN", "GUARANTEE", "LAB_MODULES", "MIN_TOKENS", "NOISE", "THR
            "Match", "find_copies", "graded_names", "normalize", "starter_code", "write_report"]
 
 #: A score at or above this is flagged. Set from measurements (benchmarks/bench_similarity.py
-#: prints them; NOISE 40, GUARANTEE 60, MIN_TOKENS 150): independently written code (the
-#: grader's solutions in their styles, whole files and each exercise's part, against each
-#: other and against the lab's modules: 190 pairs; the one-mistake files of different
-#: exercises: 1378 pairs) scores at most 0.32; float32.py against solution.py, whose rotation
-#: helpers are solution.py's functions character for character (the same author), at most
-#: 0.54; copies (a solution with every name renamed and its functions shuffled, the lab's
-#: modules pasted that way, identical copies: 60 pairs) at least 0.97. 0.7 lies well above
-#: every honest pair, the shared helpers included, and well below every copy: a submission is
-#: flagged when 70 % of its own code is found in one other document.
+#: prints them; NOISE 40, GUARANTEE 60, MIN_TOKENS 150), each exercise's part of the grader's
+#: solutions alone, inside the exercise's released notebook code, and whole files:
+#: independently written code (the solutions in their styles against each other and against
+#: the lab's modules, 346 pairs; the one-mistake files of different exercises, 1378 pairs)
+#: scores at most 0.33; float32.py against solution.py, whose rotation helpers are
+#: solution.py's functions character for character (the same author), at most 0.64 (26
+#: pairs); copies (a solution with every name renamed and its functions shuffled, the lab's
+#: modules pasted that way, identical copies: 108 pairs) at least 0.81 (the least: an ex4
+#: answer of 122 characters of its own, below MIN_TOKENS), most of them 1.0. 0.7 lies between
+#: the highest honest score and the lowest copy: a submission is flagged when 70 % of its own
+#: code is found in one other document.
 THRESHOLD = 0.7
 #: copydetect's noise threshold: the length (in tokenized characters, see the module doc) of
 #: the shortest run of shared code that counts, about one line (``V,V=(numpy.cos(V),
@@ -79,9 +82,10 @@ NOISE = 40
 #: winnowing window is ``GUARANTEE - NOISE + 1`` k-grams; about one k-gram in
 #: ``(window + 1) / 2`` is kept as a fingerprint).
 GUARANTEE = 60
-#: A document with less code than this (tokenized characters, about three lines) is measured
-#: as if it had this much, so that one idiom that two three-line files share is not half of
-#: either (``c, s = np.cos(a), np.sin(a)`` and ``return np.array([`` are 43 characters).
+#: A document with less code of its own than this (tokenized characters, about three lines)
+#: is measured as if it had this much, so that one idiom that two three-line files share is
+#: not half of either (``c, s = np.cos(a), np.sin(a)`` and ``return np.array([`` are 43
+#: characters).
 MIN_TOKENS = 150
 #: A fingerprint shared by at least this many submissions, and by more than half of the class,
 #: is left out as common code (none is, in a class smaller than this).
@@ -360,45 +364,40 @@ class _Documents:
     def __init__(self, sources: Mapping[str, str], starter_sources: Sequence[str],
                  keep: frozenset[str]):
         import numpy as np
-        from copydetect.utils import get_token_coverage
 
         self.codes = {key: _code(text, keep) for key, text in sources.items()}
         self.codes.update({f"lab:{m}": code for m in LAB_MODULES
                            if (code := _lab_code(m, keep)) is not None})
-        starter = set()
-        for text in starter_sources:
-            starter |= _Print(_code(text, keep), None).hashes
-        boilerplate = np.array(sorted(starter), dtype=np.int64)
-        self.prints = {key: _Print(code, boilerplate) for key, code in self.codes.items()}
-        if len(sources) >= COMMON_MIN:  # the class's common code: left out like the starter
-            counts = Counter(h for key in sources for h in self.prints[key].hashes)
-            common_at = max(COMMON_MIN, len(sources) // 2 + 1)
-            common = {h for h, n in counts.items() if n >= common_at}
-            for printed in self.prints.values():
-                if not printed.hashes.isdisjoint(common):
-                    printed.hashes -= common
-                    for h in common:
-                        printed.hash_idx.pop(h, None)
-                    printed.token_coverage = get_token_coverage(
-                        printed.hash_idx, printed.k, len(printed.filtered_code))
+        kgrams = {key: _kgram_hashes(code.tokens, NOISE) for key, code in self.codes.items()}
+        # every k-gram of the starter, and every k-gram that more than half of the class has
+        left_out = [_kgram_hashes(_code(text, keep).tokens, NOISE) for text in starter_sources]
+        if len(sources) >= COMMON_MIN:
+            values, counts = np.unique(np.concatenate([np.unique(kgrams[key]) for key in sources]),
+                                       return_counts=True)
+            left_out.append(values[counts >= max(COMMON_MIN, len(sources) // 2 + 1)])
+        boilerplate = np.unique(np.concatenate(left_out)) if left_out else np.zeros(0, np.int64)
+        self.prints = {key: _Print(code, kgrams[key], boilerplate)
+                       for key, code in self.codes.items()}
 
     def bound(self, a: str, b: str) -> float:
         """An upper bound of :meth:`compare`'s share, cheap: every fingerprint of a that b
         has covers at most NOISE characters."""
         first, second = self.prints[a], self.prints[b]
         found = sum(len(first.hash_idx[h]) for h in first.hashes & second.hashes)
-        return min(1.0, found * NOISE / max(float(first.token_coverage), MIN_TOKENS))
+        return min(1.0, found * NOISE / max(first.own, MIN_TOKENS))
 
     def compare(self, a: str, b: str) -> tuple[float, list, list]:
-        """(the share of a's code found in b, the spans of a's and of b's text they share)
+        """(the share of a's own code found in b, the spans of a's and of b's text they share)
         (copydetect's compare_files, its slices mapped back to the normalized texts)."""
         from copydetect import compare_files
 
         first, second = self.prints[a], self.prints[b]
         if first.hashes.isdisjoint(second.hashes):
             return 0.0, [], []
-        overlap, _, (slices_a, slices_b) = compare_files(first, second)
-        share = min(1.0, float(overlap) / max(float(first.token_coverage), MIN_TOKENS))
+        _, _, (slices_a, slices_b) = compare_files(first, second)
+        shared = sum(int(first.own_before[int(end)] - first.own_before[int(begin)])
+                     for begin, end in zip(*slices_a, strict=True)) if len(slices_a) else 0
+        share = min(1.0, shared / max(first.own, MIN_TOKENS))
         return share, self._spans(self.codes[a], slices_a), self._spans(self.codes[b], slices_b)
 
     @staticmethod
@@ -415,25 +414,42 @@ class _Documents:
 
 
 class _Print:
-    """A document's fingerprints, with the attributes of copydetect's ``CodeFingerprint`` that
-    its ``compare_files`` reads (``k``, ``hashes``, ``hash_idx``, ``filtered_code``,
-    ``token_coverage``, ``offsets``)."""
+    """A document's fingerprints (copydetect's winnowing of its k-gram hashes, those left out
+    dropped), with the attributes of copydetect's ``CodeFingerprint`` that its
+    ``compare_files`` reads (``k``, ``hashes``, ``hash_idx``, ``filtered_code``,
+    ``token_coverage``, ``offsets``); ``own``: how many of its characters its fingerprints
+    cover and no left-out k-gram does (its own code), ``own_before[i]``: how many of them come
+    before character i."""
 
-    def __init__(self, code: _Code, boilerplate):
+    def __init__(self, code: _Code, kgrams, boilerplate):
         import numpy as np
-        from copydetect.utils import get_token_coverage, winnow
+        from copydetect.utils import winnow
 
         self.k, self.filtered_code, self.offsets = NOISE, code.tokens, np.array([])
-        hashes, idx = winnow(_kgram_hashes(code.tokens, NOISE), GUARANTEE - NOISE + 1,
-                             remove_duplicates=False)
-        if boilerplate is not None and len(boilerplate) and len(hashes):
-            kept = ~np.isin(hashes, boilerplate)
-            hashes, idx = hashes[kept], idx[kept]
+        hashes, idx = winnow(kgrams, GUARANTEE - NOISE + 1, remove_duplicates=False)
+        own = np.ones(len(code.tokens), dtype=bool)
+        if len(boilerplate) and len(kgrams):
+            left_out = np.isin(kgrams, boilerplate)
+            hashes, idx = hashes[~left_out[idx]], idx[~left_out[idx]]
+            own = ~_covered(np.flatnonzero(left_out), len(code.tokens))
+        own &= _covered(idx, len(code.tokens))  # and fingerprinted: all of a twin's is shared
+        self.own_before = np.concatenate([[0], np.cumsum(own)])
+        self.own = int(self.own_before[-1])
         self.hash_idx: dict[int, list[int]] = {}
         for value, at in zip(hashes.tolist(), idx.tolist(), strict=True):
             self.hash_idx.setdefault(value, []).append(at)
         self.hashes = set(self.hash_idx)
-        self.token_coverage = get_token_coverage(self.hash_idx, NOISE, len(code.tokens))
+        self.token_coverage = max(self.own, 1)  # compare_files divides by it (unused here)
+
+
+def _covered(starts, length: int):
+    """Which of ``length`` characters the k-grams (k = NOISE) at ``starts`` cover."""
+    import numpy as np
+
+    edges = np.zeros(length + 1, dtype=np.int64)
+    np.add.at(edges, starts, 1)
+    np.add.at(edges, np.asarray(starts) + NOISE, -1)
+    return np.cumsum(edges[:-1]) > 0
 
 
 def _kgram_hashes(text: str, k: int):
