@@ -93,7 +93,7 @@ from pathlib import Path
 
 import nbformat
 
-from lab.grading.report import write_bytes_atomic
+from lab.grading.report import format_points, write_bytes_atomic
 
 __all__ = [
     "ANSWER_MARK",
@@ -759,9 +759,6 @@ def _graded_section(graded: dict[int, dict[str, tuple[int, float]]]) -> str:
     return "\n".join(["| 연습 | 이 묶음의 채점기에 있는 검사 | 강사만 가진 숨은 검사 |",
                       "|---|---|---|", *rows])
 
-
-def format_points(points: float) -> str:
-    return f"{points:g}"
 
 
 def student_readme(wheel_name: str, lectures: list[tuple[str, str]],
