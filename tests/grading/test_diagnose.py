@@ -222,9 +222,18 @@ def test_the_frame_assignment_corpus_is_named_alike_in_both_languages(name):
         message = _says(lang, func, (robot,), table, None, words[lang])
         assert message.startswith({"ko": f"좌표계 B_{frame}: ", "en": f"Frame B_{frame}: "}[lang])
     ko, en = verdicts["ko"], verdicts["en"]
-    assert (ko.mistake, ko.frame, ko.expected_row) == (en.mistake, en.frame, en.expected_row) \
-        == (mistake, frame, en.expected_row)
+    assert (ko.mistake, ko.frame, ko.expected_row) == (en.mistake, en.frame, en.expected_row)
+    assert (en.mistake, en.frame) == (mistake, frame)
     assert ko.reason != en.reason
+    # the corrected row is the file's one mistake undone: with it the table is right; a mistake
+    # of the whole table (standard DH) or of no one row (not parallel) has none
+    assert (en.expected_row is None) == (mistake in {"standard_dh", "not_parallel"})
+    if en.expected_row is not None:
+        r, row = en.expected_row
+        fixed = [list(x) for x in table]
+        assert not np.allclose(fixed[r - 1], row, atol=1e-6), (fixed[r - 1], row)
+        fixed[r - 1] = list(row)
+        assert check_table(robot, fixed, tol=1e-6).ok
 
 
 def test_a_table_that_cannot_be_checked_says_so_in_both_languages():
