@@ -18,6 +18,7 @@ from lab import robots
 from lab.lesson_motion import (
     MIN_SEMI_AXIS,
     ellipsoid_geom,
+    show_side_by_side,
     side_by_side,
     site_velocity_fd,
     with_geoms,
@@ -115,3 +116,42 @@ def test_each_tile_is_the_render_of_its_scene_from_one_camera():
     titled = side_by_side(scenes, titles=["가", "나", "다"], columns=2, width=w, height=h)
     changed = np.argwhere((titled != grid).any(axis=2))
     assert len(changed) and (changed[:, 0] % h < h // 3).all()
+
+
+def test_importing_lesson_motion_loads_no_simulator_or_pictures():
+    """Oracle: sys.modules after a fresh import in a subprocess (floor 5 imports its heavy
+    packages inside the functions that need them)."""
+    import subprocess
+    import sys
+
+    code = ("import sys, lab.lesson_motion; print(sorted(m for m in ('mujoco', 'matplotlib', "
+            "'PIL', 'IPython') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=60, check=True).stdout
+    assert out.strip() == "[]"
+
+
+@pytest.mark.timeout(120)
+def test_show_side_by_side_displays_one_marked_png_of_the_grid(monkeypatch):
+    """Oracle: what IPython's display receives (patched to record): one PNG marked as a MuJoCo
+    render of the first scene's model, kind "image", whose pixels (read back by PIL) are the
+    grid side_by_side returns; joint_axes changes the picture (MuJoCo's joint lines)."""
+    import io
+
+    import IPython.display
+    from PIL import Image
+
+    from lab.notebook import RENDER_MARKER
+
+    shown = []
+    monkeypatch.setattr(IPython.display, "display", lambda obj, **kw: shown.append((obj, kw)))
+    scenes = [("rrr", np.zeros(3)), ("rrr", np.array([0.4, -0.3, 1.2]))]
+    grid = show_side_by_side(scenes, titles=["가", "나"], width=160, height=120, joint_axes=True)
+    assert len(shown) == 1
+    bundle, kw = shown[0]
+    assert kw["metadata"][RENDER_MARKER] == {"render": "rrr", "kind": "image"}
+    assert kw["metadata"]["image/png"] == {"width": 320, "height": 120}
+    with Image.open(io.BytesIO(bundle["image/png"])) as im:
+        assert np.array_equal(np.asarray(im.convert("RGB")), grid)
+    plain = side_by_side(scenes, titles=["가", "나"], width=160, height=120)
+    assert (plain != grid).any(axis=2).sum() > 50
