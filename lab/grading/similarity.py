@@ -31,7 +31,8 @@ Left out of every document (copydetect's *boilerplate*): the fingerprints of the
 what a student receives in the released notebook (the stubs, the helper functions, the
 constants; :func:`starter_code`), and the fingerprints that more than half of the class share
 (at least :data:`COMMON_MIN` submissions: MOSS's ``-m``), code that every student writes the
-same way or was given.
+same way or was given, except code that one of the lab's own modules holds: a class that mostly
+pasted the lab is still flagged against it.
 
 A submission's **score** is the largest share of its own code found in one other document: a
 classmate's submission or one of the lab's modules that hold the reference implementations
@@ -374,7 +375,13 @@ class _Documents:
         if len(sources) >= COMMON_MIN:
             values, counts = np.unique(np.concatenate([np.unique(kgrams[key]) for key in sources]),
                                        return_counts=True)
-            left_out.append(values[counts >= max(COMMON_MIN, len(sources) // 2 + 1)])
+            common = values[counts >= max(COMMON_MIN, len(sources) // 2 + 1)]
+            # the lab's own code is never common code: a class that mostly pasted the lab's
+            # reference implementations is flagged against them, not excused by its numbers
+            lab = [np.unique(kgrams[key]) for key in self.codes if key.startswith("lab:")]
+            if lab:
+                common = np.setdiff1d(common, np.concatenate(lab))
+            left_out.append(common)
         boilerplate = np.unique(np.concatenate(left_out)) if left_out else np.zeros(0, np.int64)
         self.prints = {key: _Print(code, kgrams[key], boilerplate)
                        for key, code in self.codes.items()}

@@ -193,6 +193,23 @@ def test_code_most_of_the_class_shares_is_left_out():
     assert sum(m.flagged for m in counted.values()) > len(sources) // 2, counted
 
 
+def test_most_of_the_class_pasting_the_lab_is_still_flagged_against_the_lab():
+    """Oracle: each paste is lab/rotations.py itself, disguised differently (its own renaming
+    and order); the lab's code is not excused as the class's common code, however many hold
+    it. The honest solutions beside them stay unflagged."""
+    sources = solutions(ROTATIONS)
+    for seed in range(similarity.COMMON_MIN + len(sources)):
+        sources[f"paste{seed}.py"] = disguise(lab_module("rotations"), keep=names(ROTATIONS),
+                                              seed=seed)
+    assert len(sources) >= similarity.COMMON_MIN
+    matches = find_copies(sources, exercises=ROTATIONS)
+    pastes = {k: m for k, m in matches.items() if k.startswith("paste")}
+    assert all(m.flagged for m in pastes.values()), pastes
+    assert all(m.partner == "lab:rotations" or m.partner.startswith("paste")
+               for m in pastes.values()), pastes
+    assert not any(m.flagged for k, m in matches.items() if not k.startswith("paste")), matches
+
+
 def test_scores_do_not_depend_on_the_process():
     """Oracle: the same class in another process, with another hash seed (Python's str hash
     is salted per process), gets the same scores as in this one."""
