@@ -726,3 +726,38 @@ def test_the_disk_quota_holds_wherever_the_bytes_are(attack, monkeypatch):
         uid = student.sandbox_uid
     assert not outer.exists()
     _assert_nothing_left(uid)
+
+
+HOLD_2MB = """\
+import numpy as np
+
+def rot_x(alpha):
+    with open("held.bin", "wb") as f:
+        f.write(b"\\1" * (2 * 1024**2))
+    return np.zeros((3, 3))
+"""
+
+
+@pytest.mark.timeout(60)
+def test_writing_while_the_disk_is_nearly_full_is_stopped(tmp_path, monkeypatch):
+    """Oracle: the free-space floor. A submission holding 2 MB (well under its quota) is
+    stopped once its scratch's file system reports less than the quota free (statvfs,
+    replaced by a double of a nearly full disk), so that classmates keep room to work."""
+    if ROOT:
+        monkeypatch.setenv(LAYERS_ENV, NO_NAMESPACES)
+    limits = Limits(call_seconds=5, disk_bytes=16 * 1024**2)
+    real = os.statvfs
+    with StudentProcess(_submission(tmp_path, HOLD_2MB), limits) as student:
+        np.testing.assert_array_equal(student.call("rot_x", 0.1), np.zeros((3, 3)))
+        outer = str(student._state.outer)
+
+        class Full:
+            f_bavail, f_frsize = 1, 4096
+
+        monkeypatch.setattr(os, "statvfs", lambda p: Full if str(p) == outer else real(p))
+        with pytest.raises(StudentError, match="wrote more than 16 MB") as err:
+            deadline = time.monotonic() + 10
+            while time.monotonic() < deadline:
+                student.call("rot_x", 0.1)
+                time.sleep(0.05)
+        assert err.value.kind == "crashed"

@@ -664,9 +664,15 @@ class _State:
                 continue
 
     def _signal(self, proc: subprocess.Popen, sig: int) -> None:
-        if self.pidfd is not None and proc is self.proc:
-            with contextlib.suppress(OSError):
+        """Signal the worker through its pidfd (or, without one, its pid while it is unreaped:
+        the number cannot belong to anyone else then)."""
+        if proc is not self.proc:
+            return
+        with contextlib.suppress(OSError):
+            if self.pidfd is not None:
                 signal.pidfd_send_signal(self.pidfd, sig)
+            elif proc.returncode is None:
+                os.kill(proc.pid, sig)
 
     def log_tail(self) -> str:
         if self.log is None:
