@@ -237,7 +237,8 @@ def _cmd_grade(args) -> int:
         text, ok = grader.grade_and_write(
             target, jobs=args.jobs, json_path=args.json, csv_path=args.csv,
             exercises=args.exercise, include_hidden=not args.no_hidden,
-            hidden_dir=args.hidden_dir, lang=lang, similarity_report=args.similarity_report)
+            hidden_dir=args.hidden_dir, lang=lang, similarity_report=args.similarity_report,
+            feedback_dir=args.feedback, report_path=args.report, resume=args.resume)
     except grader.IsolationError as exc:  # its own exit code: run_autograder reads it
         print(f"error: {exc}", file=sys.stderr)
         return grader.EXIT_REFUSED
@@ -522,6 +523,15 @@ def build_parser() -> argparse.ArgumentParser:
                    "or in the lab's own source (the gradebook's similarity column: the highest "
                    "share and with whom) beside it, the shared code highlighted; it flags, it "
                    "never changes a score")
+    p.add_argument("--feedback", metavar="DIR",
+                   help="for a folder: write one HTML feedback page per student in DIR (the "
+                   "terminal report's findings, readable offline)")
+    p.add_argument("--report", metavar="FILE.html",
+                   help="for a folder: write the class report (the score distribution, each "
+                   "check's pass rate, the class's mistakes), self-contained HTML")
+    p.add_argument("--resume", action="store_true",
+                   help="for a folder: grade only the students not yet in the --csv gradebook "
+                   "of an interrupted run")
     p.add_argument("--hidden-dir", metavar="DIR",
                    help="a folder of instructor check files, graded too (hidden checks)")
     p.add_argument("--no-hidden", action="store_true",
@@ -569,6 +579,11 @@ def main(argv=None) -> int:
         print("error: not enough memory for this request (ask for fewer configurations)",
               file=sys.stderr)
         return 2
+    except KeyboardInterrupt as exc:  # Ctrl-C: one line (a class run says how to resume)
+        from lab.locale import say
+
+        print(str(exc) or say("classrun.interrupted_early"), file=sys.stderr)
+        return 130
     except BrokenPipeError:  # `kinlab … | head`: the reader left; say nothing more
         import os
 

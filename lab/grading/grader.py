@@ -703,6 +703,11 @@ def _pytest_env(lang: str | None = None) -> dict[str, str]:
     return env
 
 
+#: The check runs in progress (their pytest processes, each its own process group): a class
+#: run stopped by Ctrl-C kills them (lab.grading.classrun).
+RUNNING: set[subprocess.Popen] = set()
+
+
 def _run(cmd: list[str], cwd: Path, env: dict, timeout: float) -> tuple[int, str, str | None]:
     """Run ``cmd`` in its own session; stop the whole process group on timeout.
 
@@ -713,6 +718,7 @@ def _run(cmd: list[str], cwd: Path, env: dict, timeout: float) -> tuple[int, str
         proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                 errors="replace", start_new_session=True)
+    RUNNING.add(proc)
     try:
         out, _ = proc.communicate(timeout=timeout)
         return proc.returncode, out, None
@@ -728,6 +734,8 @@ def _run(cmd: list[str], cwd: Path, env: dict, timeout: float) -> tuple[int, str
         _signal_group(proc, signal.SIGKILL)
         proc.wait()
         raise
+    finally:
+        RUNNING.discard(proc)
 
 
 def _signal_group(proc: subprocess.Popen, sig: int) -> None:
@@ -932,7 +940,8 @@ def _find_copies(similarity, results: Sequence[GradeResult], keys: Sequence[str]
 
 
 def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
-                     similarity_report=None, **options) -> tuple[str, bool]:
+                     similarity_report=None, feedback_dir=None, report_path=None,
+                     resume: bool = False, **options) -> tuple[str, bool]:
     target = Path(submission)
     csv_out = [Path(csv_path)] if csv_path else []
     with _doing("look at the submission", target):
@@ -942,45 +951,15 @@ def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
         raise ValueError(NAME_THE_ASSIGNMENT)
     if similarity_report is not None and not is_dir:
         raise ValueError("--similarity-report compares a class: give a folder of submissions")
-    if is_dir:
-        paths = submissions_in(target)
-        folder = Path(json_path) if json_path else None
-        html = [Path(similarity_report)] if similarity_report is not None else []
-        _check_outputs([*(("the gradebook", p, False) for p in csv_out),
-                        *(("the results folder", p, True) for p in ([folder] if folder else [])),
-                        *(("the similarity report", p, False) for p in html)], paths)
-        similarity = _similarity_module(required=bool(html))
-        json_out = {p: folder / f"{name}.json"
-                    for p, name in zip(paths, report.student_names(paths), strict=True)} \
-            if folder else {}
-        _remove_stale(csv_out + list(json_out.values()) + html)
-        isolation = verify_isolation(True, siblings=paths, **options)
-        start = time.monotonic()
-        results = [replace(r, isolation=isolation)
-                   for r in grade_class(paths, jobs=jobs, lang=lang, **options)]
-        if similarity is not None:  # it flags; it never changes a score
-            keys = _similarity_keys(paths)
-            sources, matches = _find_copies(similarity, results, keys, options["exercises"])
-            results = [replace(r, similarity=matches.get(key), similarity_key=key)
-                       for r, key in zip(results, keys, strict=True)]
-        seconds = time.monotonic() - start
-        if csv_path:
-            with _doing("write the gradebook", csv_path):
-                report.write_text_atomic(report.gradebook_csv(results), csv_path)
-        if folder:
-            with _doing("create the results folder", folder):
-                folder.mkdir(parents=True, exist_ok=True)
-            for r, path in zip(results, paths, strict=True):
-                with _doing("write the results file", json_out[path]):
-                    report.write_json_atomic(r.to_gradescope(), json_out[path])
-        for out in html:
-            with _doing("write the similarity report", out):
-                similarity.write_report(out, sources, matches,
-                                        exercises=sorted(set(options["exercises"])))
-        text = report.format_class_summary(results, seconds, jobs)
-        if similarity is None:
-            text += "\n" + say("report.similarity_unavailable")
-        return text, all(r.error is None for r in results)
+    if is_dir:  # a class: lab.grading.classrun (progress, partial results, layouts, resume)
+        from lab.grading.classrun import run_class
+
+        return run_class(target, jobs, json_path, csv_path, lang,
+                         similarity_report=similarity_report, feedback_dir=feedback_dir,
+                         report_path=report_path, resume=resume, **options)
+    if feedback_dir is not None or report_path is not None or resume:
+        raise ValueError("--feedback, --report and --resume are for a class: give a folder of "
+                         "submissions")
     json_out = []
     if json_path:
         out = Path(json_path)
@@ -995,6 +974,11 @@ def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
         with _doing("write the results file", out):
             report.write_json_atomic(result.to_gradescope(), out)
     if csv_path:
+        from lab.grading import gradebook
+
         with _doing("write the gradebook", csv_path):
-            report.write_text_atomic(report.gradebook_csv([result]), csv_path)
+            report.write_text_atomic(gradebook.gradebook_text(
+                [gradebook.ClassRow(report.student_names([target])[0], result)],
+                sorted(set(options.get("exercises") or ())) or report.exercises_of([result])),
+                csv_path)
     return result.format(), result.full_marks

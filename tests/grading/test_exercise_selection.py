@@ -300,7 +300,7 @@ def hostile_class(tmp_path_factory):
     gradebook, per_student = root / "grades.csv", root / "json"
     code = main(["grade", str(root / "class"), "--exercise", "1", "--jobs", "2", "--csv",
                  str(gradebook), "--json", str(per_student)])
-    rows = {r["student"]: r for r in csv.DictReader(gradebook.open(encoding="utf-8"))}
+    rows = {r["student"]: r for r in csv.DictReader(gradebook.open(encoding="utf-8-sig"))}
     data = {p.stem: json.loads(p.read_text(encoding="utf-8")) for p in per_student.iterdir()}
     return code, rows, data
 

@@ -500,9 +500,9 @@ def test_class_grading_writes_the_gradebook(checks, tmp_path, capsys, monkeypatc
                  "--json", str(per_student), "--exercise", "1", "--exercise", "2"])
     out = capsys.readouterr().out
     assert code == 0, out
-    rows = list(csv.DictReader(gradebook.open()))
+    rows = list(csv.DictReader(gradebook.open(encoding="utf-8-sig")))
     assert [r["student"] for r in rows] == ["alice", "bob", "carol", "dave"]
-    assert list(rows[0]) == ["student", "total", "max", "ex1", "ex2", "status", "flag",
+    assert list(rows[0]) == ["student", "total", "max", "ex1", "ex2", "status", "reason", "flag",
                              "similarity", "notes"]
     totals = {r["student"]: (r["total"], r["max"], r["ex1"], r["ex2"], r["status"]) for r in rows}
     assert totals["alice"] == ("9", "9", "5", "4", "full marks")
@@ -537,7 +537,7 @@ def test_colliding_names_get_distinct_stated_names(checks, tmp_path, capsys, mon
     assert main(["grade", str(folder), "--csv", str(gradebook), "--json", str(per_student),
                  "--exercise", "1", "--exercise", "2"]) == 0
     out = capsys.readouterr().out
-    rows = {r["student"]: r["total"] for r in csv.DictReader(gradebook.open())}
+    rows = {r["student"]: r["total"] for r in csv.DictReader(gradebook.open(encoding="utf-8-sig"))}
     assert rows == {"bob.ipynb": "9", "bob.py": "9", "bob.py.py": "0"}
     files = {p.name: json.loads(p.read_text())["score"] for p in per_student.iterdir()}
     assert files == {"bob.ipynb.json": 9, "bob.py.json": 9, "bob.py.py.json": 0}
@@ -584,7 +584,7 @@ def test_a_class_run_reports_similarity_and_never_changes_a_score(checks, tmp_pa
     gradebook, page = tmp_path / "grades.csv", tmp_path / "similar.html"
     assert main(["grade", str(folder), "--csv", str(gradebook), "--similarity-report",
                  str(page), "--exercise", "1", "--exercise", "2", "--jobs", "2"]) == 0
-    rows = {r["student"]: r for r in csv.DictReader(gradebook.open())}
+    rows = {r["student"]: r for r in csv.DictReader(gradebook.open(encoding="utf-8-sig"))}
     assert {k: rows[k]["total"] for k in rows} == {"alice": "9", "lab:bob": "9", "carol": "9",
                                                    "dave": "5"}
     similar = {k: rows[k]["similarity"] for k in rows}

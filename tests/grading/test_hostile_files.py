@@ -280,7 +280,7 @@ def hostile_class(checks, tmp_path_factory):
                      "--json", str(per_student), "--exercise", "1"])
     finally:
         mp.undo()
-    return code, stdout.getvalue(), gradebook.read_text(encoding="utf-8"), per_student, expected
+    return code, stdout.getvalue(), gradebook.read_text(encoding="utf-8-sig"), per_student, expected
 
 
 def test_a_class_of_hostile_files_writes_every_row(hostile_class):
@@ -296,11 +296,12 @@ def test_a_class_of_hostile_files_writes_every_row(hostile_class):
     for f, row in zip(order, rows, strict=True):
         _, status, note = expected[f]
         assert row["status"] == status, (f, row)
-        assert note in row["notes"], (f, row)
-        assert row["max"] == "3", (f, row)
-        assert row["total"] == ("3" if status == "full marks" else "0"), (f, row)
+        assert note in row["reason" if status == "error" else "notes"], (f, row)
+        # an error row's score cells are empty (issue 17, item 5)
+        assert row["max"] == ("3" if status == "full marks" else ""), (f, row)
+        assert row["total"] == ("3" if status == "full marks" else ""), (f, row)
     link = next(r for r in rows if r["student"] == "link")
-    assert "link.py" in link["notes"] and "alice" not in link["notes"]  # its own name
+    assert "link.py" in link["reason"] and "alice" not in link["reason"]  # its own name
 
 
 def test_hostile_names_cannot_forge_lines(hostile_class):
@@ -363,11 +364,11 @@ def test_a_grader_that_cannot_write_its_temporary_files_is_an_error_row(checks, 
     monkeypatch.setattr(grader, "verify_isolation", lambda *args, **kwargs: probe)
     monkeypatch.setattr(tempfile, "mkdtemp", full)
     assert main(["grade", str(folder), "--csv", str(gradebook), "--exercise", "1"]) == 1
-    rows = list(csv.DictReader(gradebook.open(encoding="utf-8")))
+    rows = list(csv.DictReader(gradebook.open(encoding="utf-8-sig")))
     assert [(r["student"], r["status"]) for r in rows] == [("alice", "error"), ("bob", "error")]
     for r in rows:
-        assert "could not create a private folder in" in r["notes"], r
-        assert tempfile.gettempdir() in r["notes"] and "No space left" in r["notes"], r
+        assert "could not create a private folder in" in r["reason"], r
+        assert tempfile.gettempdir() in r["reason"] and "No space left" in r["reason"], r
 
 
 def test_any_failure_of_one_student_is_an_error_row(checks, tmp_path, monkeypatch):
@@ -472,7 +473,7 @@ def test_a_failed_single_run_leaves_no_earlier_results(checks, tmp_path, monkeyp
                  "--exercise", "1"]) == 0
     validate_gradescope(json.loads(out.read_text()))
     assert json.loads(out.read_text())["score"] == 3
-    assert len(list(csv.DictReader(gradebook.open()))) == 1
+    assert len(list(csv.DictReader(gradebook.open(encoding="utf-8-sig")))) == 1
 
 
 def test_a_failed_class_run_leaves_no_earlier_results(tmp_path, monkeypatch):
