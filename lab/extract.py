@@ -550,6 +550,7 @@ class _Pair:
     t: float = 0.0                 # the foot of the common normal on L_k: p_k + t z_k
     reason: str = ""               # how a free x_k was chosen
     sign: str = ""                 # "−" when x_k = −(z_k × z_{k+1})/‖·‖ (intersecting axes)
+    gap: float = 0.0               # coincident axes: their distance, taken as 0
 
     @property
     def forced(self) -> bool:
@@ -563,7 +564,7 @@ def _classify(p1, z1, p2, z2, eps_len: float, coincide_len: float) -> _Pair:
     if s < PARALLEL_EPS:
         w_perp = w - (w @ z1) * z1
         if np.linalg.norm(w_perp) < coincide_len:
-            return _Pair("coincident")
+            return _Pair("coincident", gap=float(np.linalg.norm(w_perp)))
         return _Pair("parallel", x=_unit(w_perp))
     c_hat = c / s
     dist = float(w @ c_hat)
@@ -657,6 +658,10 @@ def _extract(model, joints: list[int], end_kind: str, end_id: int, end_name: str
                 shown = format_angle(value) if is_angle else format_length(value)
                 snapped.append(f"{name} = {float(raw)!r} → {shown} (by {delta:.3g}"
                                f"{' rad' if is_angle else ' m'})")
+        gap = pairs[k - 1].gap        # coincident axes a little apart: a snap of their distance
+        cost += 2 * gap
+        if gap > noise_len:
+            snapped.append(f"z_{k} ∥ z_{k + 1} at {gap!r} m → the same line (by {gap:.3g} m)")
         params.append(clean)
 
     types = [int(model.jnt_type[j]) for j in joints]

@@ -944,3 +944,91 @@ def test_cli_extract_bad_file_exits_2(tmp_path, capsys):
     bad.write_text("<mujoco><worldbody><body></mujoco>")
     assert main(["extract", str(bad)]) == 2
     assert "does not parse as MJCF" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------------------------------------
+# Snapping: clean numbers, and only near them
+# ---------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", robots.model_names())
+def test_the_gallery_extracts_with_nothing_snapped(name):
+    """Oracle: the gallery's models are written with clean numbers, so no table value is more
+    than float noise away from its clean number: nothing listed as snapped, and the reported
+    tolerance is the check's own 1e-12 (plus noise); MuJoCo's frames agree within it at random
+    q. An angle read as −π is the clean π (2π away is the same angle: no "by 6.28 rad")."""
+    result = extract(robots.model_file(name))
+    assert result.snapped == ()
+    assert TOL <= result.tolerance < 1.1e-12
+    Q = random_q(np.random.default_rng(5), result.chain.n, N=40)
+    assert result.residual(Q) <= result.tolerance
+
+
+def test_the_scara_twist_of_pi_is_no_snap():
+    """Oracle: the SCARA's third axis points down (the lecture's table: α_2 = π). atan2 reads
+    it as +π or −π; either is π exactly, so the table says π, nothing is snapped and the
+    tolerance stays 1e-12."""
+    result = extract(robots.model_file("scara"))
+    assert result.chain.rows[2].alpha == PI
+    assert not any("6.28" in s for s in result.snapped)
+    assert result.snap_cost < 1e-15 and result.tolerance == pytest.approx(TOL, rel=1e-3, abs=0)
+
+
+#: Joints 1 and 2 vertical, 0.3 + 4e-10 apart along x; joint 3 vertical, 0.1235 − 3e-10 from
+#: joint 2 along y; joint 4 vertical, 0.05 + 5e-9 from joint 3 along x.
+NEAR_GRID = """
+<mujoco model="near_grid">
+  <worldbody>
+    <body name="l1">
+      <joint name="j1" type="hinge" axis="0 0 1"/>
+      <geom type="sphere" size="0.02"/>
+      <body name="l2" pos="0.3000000004 0 0">
+        <joint name="j2" type="hinge" axis="0 0 1"/>
+        <geom type="sphere" size="0.02"/>
+        <body name="l3" pos="0 0.1234999997 0">
+          <joint name="j3" type="hinge" axis="0 0 1"/>
+          <geom type="sphere" size="0.02"/>
+          <body name="l4" pos="0.050000005 0 0">
+            <joint name="j4" type="hinge" axis="0 0 1"/>
+            <geom type="sphere" size="0.02"/>
+            <site name="tip" pos="0.1 0 0"/>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def test_lengths_near_the_grid_are_snapped_and_the_others_kept():
+    """Oracle: the module doc's clean numbers (lengths within 1e-9 s of a multiple of 0.1 mm;
+    here s = 1 m) and a hand derivation: the axes are parallel, so a_1, a_2, a_3 are their
+    distances, 0.3 + 4e-10 → 0.3 and 0.1235 − 3e-10 → 0.1235 (each listed with its size), while
+    0.05 + 5e-9 is 5 × the window away and is kept as it is. The tolerance is the documented
+    1e-12 + 2 Σ|δ length|, and MuJoCo's frames agree within it."""
+    result = extract(NEAR_GRID, "tip")
+    a = [r.a for r in result.chain.rows]
+    assert a[1] == 0.3 and a[2] == 0.1235
+    assert abs(a[3] - 0.050000005) < 1e-15
+    assert len(result.snapped) == 2
+    assert result.snapped[0].startswith("a_1 = 0.3000000004 → 0.3 (by 4e-10 m)")
+    assert result.snapped[1].startswith("a_2 = 0.1234999997 → 0.1235 (by 3e-10 m)")
+    assert result.tolerance == pytest.approx(TOL + 2 * (4e-10 + 3e-10), rel=1e-4)
+    Q = random_q(np.random.default_rng(6), 4, N=40)
+    assert result.residual(Q) <= result.tolerance
+    assert result.residual(Q) > 1e-11          # the snaps do move the frames
+
+
+def test_axes_just_apart_are_one_line_and_the_snap_is_counted():
+    """Oracle: the module doc (parallel axes within 1e-9 s coincide) and MuJoCo's frames: joint
+    2 3e-10 m beside joint 1's line is taken as on it (a_1 = 0, x_1 free), which moves every
+    later frame by up to that distance; the snap is listed and the reported tolerance covers
+    it, so MuJoCo's frames agree within the tolerance."""
+    xml = NEAR_GRID.replace('pos="0.3000000004 0 0"', 'pos="0.0000000003 0 0"')
+    result = extract(xml, "tip")
+    assert result.chain.rows[1].a == 0.0
+    assert result.snapped[0] == "z_1 ∥ z_2 at 3e-10 m → the same line (by 3e-10 m)"
+    assert len(result.snapped) == 2                     # and a_2, as above
+    Q = random_q(np.random.default_rng(7), 4, N=40)
+    assert 3e-10 < result.residual(Q) <= result.tolerance

@@ -354,7 +354,7 @@ def test_predicates_earn_youdens_j():
         one_class.credit()
 
 
-# ---------------------------------------------------------------------------- when answers differ
+# ------------------------------------------------------------------------ when answers differ
 # Oracle for all of these: the module doc's rule. A value case earns only when its function also
 # passed a case whose answer differs, i.e. when no one result (the constant that a function
 # ignoring its input returns) can pass both; a correct function passes cases of many answers and
@@ -503,3 +503,128 @@ def test_a_correct_function_is_credited_every_case_whatever_its_keys():
     # two passes of one answer still count when a third answer was right
     cases.check(True, func="f", key="raises")
     assert cases.credit() == len(keys) + 1
+
+
+# ------------------------------------------------------------------------ what the feedback says
+# Oracle: the Cases docstring ("the feedback shows the first failing case and says why passed
+# cases earned less than full credit") and the catalog's messages (lab.locale, area report).
+
+
+def _value_column(line: str, value: str) -> int:
+    assert value in line, (value, line)
+    return line.index(value)
+
+
+def test_the_feedback_shows_the_first_failing_case_in_full():
+    """The first failing case (its 1-based index among all cases) with its input, expected and
+    received values, its frame, mistake and note, the values lined up in one column; the later
+    failures only counted."""
+    cases = Cases()
+    cases.check(True)
+    cases.check(False, input={"alpha": 0.5}, expected=[1.0, 2.0], got=[3.0, 4.5],
+                frame="B_2", mistake="transposed", note="a note", func="f", key=[2.0])
+    cases.check(False, input="second-input", expected=9.0, got=8.0, frame="B_3",
+                mistake="other-mistake", note="other-note")
+    cases.check(False, input="third-input", mistake="third-mistake")
+    lines = cases.feedback().splitlines()
+    assert lines[0] == "1 of 4 cases passed. The first that failed (case 2):"
+    shown = "\n".join(lines[1:])
+    values = [report.format_value(v) for v in ({"alpha": 0.5}, [1.0, 2.0], [3.0, 4.5])]
+    rows = [next(line for line in lines if line.lstrip().startswith(label))
+            for label in ("Input:", "Expected:", "Received:")]
+    assert len({_value_column(r, v) for r, v in zip(rows, values, strict=True)}) == 1
+    assert "First frame that differs: B_2" in shown and "Likely mistake: transposed" in shown
+    assert "a note" in shown
+    for later in ("second-input", "B_3", "other-mistake", "other-note", "third"):
+        assert later not in shown, later
+    assert lines[-1] == "(2 more cases failed.)"
+    one_more = Cases()
+    one_more.check(False, input="x")
+    one_more.check(False, input="y")
+    assert one_more.feedback().splitlines()[-1] == "(1 more case failed.)"
+    assert "y" not in one_more.feedback().splitlines()[1]
+
+
+def test_a_case_shows_only_what_it_was_given():
+    """Oracle: the docstring (input, expected, received, frame, mistake, note, each when
+    given): a failing case with received only shows that line."""
+    cases = Cases()
+    cases.check(False, got=[7.0])
+    lines = cases.feedback().splitlines()
+    assert lines[0] == "0 of 1 cases passed. The first that failed (case 1):"
+    assert [line.split(":")[0].strip() for line in lines[1:]] == ["Received"]
+    assert cases.first_failure_index == 1
+
+
+def test_the_feedback_of_cases_that_all_passed():
+    cases = Cases()
+    assert cases.feedback() == ""                 # no case, nothing to say
+    for k in range(3):
+        cases.check(True, func="f", key=[float(k)])
+    assert cases.feedback() == "All 3 cases passed."
+    assert (cases.passed, cases.failed, cases.first_failure) == (3, 0, None)
+
+
+def test_a_predicate_names_its_classes_in_the_feedback():
+    """Oracle: classify's docstring (``classes`` names the two classes, for want True and for
+    want False; the catalog's default names otherwise), per predicate."""
+    cases = Cases()
+    for ok, want in [(True, True), (False, True), (True, False)]:
+        cases.classify(ok, want=want, func="is_rot", classes=("rotations", "other matrices"))
+    for ok, want in [(True, True), (True, False), (False, False)]:
+        cases.classify(ok, want=want, func="plain")
+    text = cases.feedback()
+    assert ("is_rot(): right on 1 of 2 rotations and 1 of 1 other matrices; "
+            "a predicate earns TPR + TNR − 1 = 1/2 + 1/1 − 1 = 1/2") in text
+    assert ("plain(): right on 1 of 1 cases whose answer is True and 1 of 2 cases whose answer "
+            "is False; a predicate earns TPR + TNR − 1 = 1/1 + 1/2 − 1 = 1/2") in text
+    assert cases.credit() == 3 * F(1, 2) + 3 * F(1, 2)
+    with pytest.raises(ValueError, match=r"predicate cases of lonely need both classes .* "
+                                         r"got only want=False"):
+        lonely = Cases()
+        lonely.classify(True, want=False, func="lonely")
+        lonely.credit()
+
+
+def test_ok_must_be_one_truth_value():
+    """Oracle: the docstring (``ok`` is one True or False): an array of several values is a
+    TypeError naming the method; a one-element array or a numpy bool is one value."""
+    cases = Cases()
+    for method, call in [("cases.check", lambda ok: cases.check(ok)),
+                         ("cases.classify", lambda ok: cases.classify(ok, want=True, func="p")),
+                         ("cases.require", lambda ok: cases.require(ok, "needed"))]:
+        with pytest.raises(TypeError, match=rf"^{re.escape(method)}\(ok\) needs one True or "
+                                            rf"False; got an array of shape \(2,\)"):
+            call(np.array([True, True]))
+        with pytest.raises(TypeError, match=r"shape \(2, 2\)"):
+            call(np.ones((2, 2), dtype=bool))
+    assert cases.check(np.array([True])) is True and cases.check(np.bool_(False)) is False
+    assert cases.check(np.array(True)) is True
+    assert (cases.total, cases.passed) == (3, 2)
+    cases.require(np.array([True]), "fine")
+    assert cases.required is None
+    with pytest.raises(pytest.fail.Exception, match="the frames are needed"):
+        cases.require(False, "the frames are needed")
+    assert cases.required == "the frames are needed"
+
+
+def test_the_default_tolerance_of_a_value_case_is_1e_6():
+    """Oracle: the module doc (tolerance 1e-6 unless given): answers 1.5e-6 apart are one, 2.5e-6
+    apart are two."""
+    cases = Cases()
+    cases.check(True, func="f", key=[0.0])
+    cases.check(True, func="f", key=[1.5e-6])
+    assert cases.credit() == 0
+    cases.check(True, func="g", key=[0.0])
+    cases.check(True, func="g", key=[2.5e-6])
+    assert cases.credit() == 2
+
+
+def test_a_predicate_worse_than_chance_adds_nothing_to_other_cases():
+    """Oracle: the module doc (a predicate earns at least 0): its credit is added to the other
+    cases' as an exact fraction, never subtracted."""
+    cases = Cases()
+    cases.check(True)
+    cases.classify(False, want=True, func="p")
+    cases.classify(False, want=False, func="p")
+    assert cases.credit() == 1 and isinstance(cases.credit(), F)
