@@ -6,14 +6,14 @@ meets them:
 - :mod:`lab.grading.source`: the student's functions are extracted from a notebook or a ``.py``
   (imports, definitions and constants kept; magics and other top-level statements dropped and
   listed in the feedback);
-- :mod:`lab.grading.sandbox`: those functions run in a separate, isolated worker process
-  (``lab/grading/worker.py``) that may read only an allow-list (the standard library, numpy,
-  its scratch folder), through layers each in its own module: :mod:`lab.grading.landlock`,
-  :mod:`lab.grading.permissions` (an unprivileged uid) and :mod:`lab.grading.namespaces`;
-  only plain numbers cross back;
-- :mod:`lab.grading.probe`: before official grading, a sandboxed probe proves that no canary
-  (the lab, the checks, hidden checks, notebooks, classmates, the grader's /proc) is readable,
-  or grading refuses;
+- :mod:`lab.grading.isolation` (the security model in one folder): those functions run in a
+  separate, isolated worker process (``lab/grading/isolation/worker.py``) that may read only
+  an allow-list (the standard library, numpy, its scratch folder) and start no process, open
+  no socket, signal no one, through layers each in its own module (Landlock, seccomp, an
+  unprivileged uid, namespaces); only plain numbers cross back; before official grading a
+  sandboxed probe proves that no canary (the lab, the checks, hidden checks, notebooks,
+  classmates, the grader's /proc) and no channel (signals, sockets, the network, fork) is
+  open, or grading refuses (``lab.grading.sandbox`` and ``lab.grading.probe`` are aliases);
 - :mod:`lab.grading.plugin` and ``lab/grading/checks/``: the checks are pytest tests with points,
   run in the trusted process, which computes every expected value from MuJoCo or mathematics;
 - :mod:`lab.grading.diagnose`: a failed case is matched against the common mistakes
