@@ -80,8 +80,11 @@ def pass_rates(rows) -> list[tuple[int, str, int, int]]:
     return [(ex, name, passed, total) for (ex, name), (passed, total) in seen.items()]
 
 
-def _prefix(key: str) -> str:
-    return say(key, mistake="", frame="").strip()
+def _prefixes(key: str) -> tuple[str, ...]:
+    """The line's start in every language (a report in English of feedback in Korean too)."""
+    from lab.locale import LANGS
+
+    return tuple(say(key, lang=lang, mistake="", frame="").strip() for lang in LANGS)
 
 
 _CALL = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)\(")
@@ -90,14 +93,16 @@ _CALL = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)\(")
 def _findings(output: str) -> list[tuple[str, str]]:
     """(function, finding) of each "likely mistake" line of one check's feedback: the function
     of the input line before it, the finding's first clause."""
-    mistake, given = _prefix("report.mistake"), _prefix("report.input")
+    mistakes, givens = _prefixes("report.mistake"), _prefixes("report.input")
     func, out = "", []
     for line in output.splitlines():
         text = line.strip()
-        if text.startswith(given):
+        given = next((p for p in givens if text.startswith(p)), None)
+        mistake = next((p for p in mistakes if text.startswith(p)), None)
+        if given is not None:
             m = _CALL.search(text[len(given):])
             func = m.group(1) if m else func
-        elif text.startswith(mistake):
+        elif mistake is not None:
             finding = text[len(mistake):].strip()
             out.append((func, finding.split(": ", 1)[0].rstrip(".")))
     return out

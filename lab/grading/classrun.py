@@ -143,9 +143,9 @@ class _Progress:
         if total and getattr(self.stream, "isatty", lambda: False)():
             from tqdm import tqdm
 
-            self.bar = tqdm(total=total, file=self.stream, dynamic_ncols=True, leave=False,
-                            unit="", bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} "
-                            "[{elapsed}<{remaining}]")
+            self.bar = tqdm(total=total, file=self.stream, dynamic_ncols=True, leave=True,
+                            mininterval=0, bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} "
+                            "[{elapsed}<{remaining}] {postfix}")
 
     def done(self, row: ClassRow, seconds: float) -> None:
         from lab.grading.report import format_points, safe_name
@@ -395,12 +395,14 @@ def class_rows(target, jobs: int, json_path, csv_path, lang: str, *, similarity_
 
 
 def _similarity_keys(rows: Sequence[ClassRow]) -> list[str]:
-    """Each row's key in the similarity check: its file's name (``alice.ipynb``), or the
-    student and the file's name where files share a name (``alice/ex1.ipynb``: one folder per
-    student); never one that starts as the lab's own modules' keys do (``lab:``)."""
-    names = [row.result.submission.name for row in rows]
-    if len(set(names)) < len(names):
-        names = [f"{row.name}/{name}" for row, name in zip(rows, names, strict=True)]
+    """Each row's key in the similarity check: its file's name where that names the student
+    (``alice.ipynb``), else the student and the file's name (``bob/ex1.ipynb``: a folder per
+    student, an LMS's file name); never one that starts as the lab's own modules' keys do
+    (``lab:``)."""
+    names = []
+    for row in rows:
+        file = row.result.submission
+        names.append(file.name if row.name in (file.stem, file.name) else f"{row.name}/{file.name}")
     return [f"./{n}" if n.startswith("lab:") else n for n in names]
 
 

@@ -3,9 +3,9 @@
 Columns: ``student``, ``total``, ``max``, one ``exN`` per exercise of the assignment, ``status``
 (a fixed English code a spreadsheet filters on: :data:`STATUSES`), ``reason`` (why a row has no
 score: the error's first line, or that the student handed nothing in), ``flag`` (the file looks
-like another exercise's), ``similarity`` (when the class was compared), ``notes`` (only what
-the scores do not say: cells that do not parse, statements the grader dropped, which of several
-files was graded).
+like another exercise's), ``similarity`` (when the class was compared: the highest share and
+with whom), ``notes`` (only what the other cells do not say: cells that do not parse,
+statements the grader dropped, which of several files was graded).
 
 - UTF-8 with a byte-order mark (Excel reads Korean right); read it back with
   ``encoding="utf-8-sig"``.
@@ -81,7 +81,7 @@ def reason(row: ClassRow) -> str:
 
 def notes(row: ClassRow) -> str:
     """What the scores do not say (see the module doc), ``; ``-joined."""
-    from lab.grading.report import _similar_note, safe_text
+    from lab.grading.report import safe_text
 
     r, out = row.result, []
     if r is not None:
@@ -92,9 +92,6 @@ def notes(row: ClassRow) -> str:
                                      else "report.note_broken_many", where=where)))
         if r.dropped:
             out.append(say("report.note_dropped", count=len(r.dropped)))
-        similar = _similar_note(r)
-        if similar:
-            out.append(similar)
     if row.note:
         out.append(safe_text(row.note))
     return "; ".join(out)

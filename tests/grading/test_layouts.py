@@ -107,7 +107,7 @@ def test_nbgrader_submitted(tmp_path, give):
 def test_not_a_class_folder(tmp_path):
     """Oracle: the folder written here holds neither a submission nor a student folder."""
     touch(tmp_path, "notes.txt")
-    with pytest.raises(ValueError, match="no .ipynb or .py file and no student folder"):
+    with pytest.raises(ValueError, match=r"no \.ipynb or \.py file and no student folder"):
         class_entries(tmp_path)
     with pytest.raises(ValueError, match="is not a folder"):
         class_entries(tmp_path / "notes.txt")
