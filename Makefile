@@ -44,9 +44,9 @@ bench: $(STAMP)
 # Mutation testing with mutmut ([tool.mutmut] in pyproject.toml): one module, with the test files
 # that test it, in a fresh mutants/ copy of the tree. Slow (minutes), so neither `make test` nor CI
 # runs it. `make mutation MODULE=lab/grading/source.py`; MUTATION_TESTS='tests/…' sets the test
-# files (needed for a module not listed below), FUNCTIONS='x_strip*' runs only the mutants of
-# some functions (mutmut's names: x_<function>, xǁ<Class>ǁ<method>). Then every mutant that
-# was not killed: `$(BIN)/mutmut results`; one's diff: `$(BIN)/mutmut show NAME`.
+# files (needed for a module not listed below), FUNCTIONS='x__rows* xǁCasesǁ*' runs only the
+# mutants of some functions (mutmut's names: x_<function>, xǁ<Class>ǁ<method>). Then every
+# mutant that was not killed: `$(BIN)/mutmut results`; one's diff: `$(BIN)/mutmut show NAME`.
 MODULE ?= lab/grading/plugin.py
 FUNCTIONS ?= *
 MUTATION_TESTS_lab/grading/plugin.py := tests/grading/test_scoring.py
@@ -61,12 +61,13 @@ MUTATION_TESTS ?= $(MUTATION_TESTS_$(MODULE))
 define MUTMUT_RUN
 import sys
 from mutmut import configuration
-module, tests, names = sys.argv[1:]
+module, tests, functions = sys.argv[1:]
 settings = configuration.config()
 settings.only_mutate = [module]
 settings.pytest_add_cli_args_test_selection = tests.split()
 from mutmut.__main__ import cli
-cli(["run", names])
+prefix = module.removesuffix(".py").replace("/", ".")
+cli(["run", *(f"{prefix}.{f}" for f in functions.split())])
 endef
 export MUTMUT_RUN
 
@@ -74,8 +75,7 @@ mutation: $(STAMP)
 	@test -f "$(MODULE)" && test -n "$(MUTATION_TESTS)" || \
 	  { echo "make mutation: MODULE=$(MODULE) is no file, or has no test files: set MUTATION_TESTS"; exit 2; }
 	rm -rf mutants
-	$(BIN)/python -c "$$MUTMUT_RUN" "$(MODULE)" "$(MUTATION_TESTS)" \
-	  "$(subst /,.,$(basename $(MODULE))).$(FUNCTIONS)"
+	$(BIN)/python -c "$$MUTMUT_RUN" "$(MODULE)" "$(MUTATION_TESTS)" "$(FUNCTIONS)"
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache mutants

@@ -27,6 +27,44 @@ from lab.rotations import rot_x as lab_rot_x
 
 pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
 
+#: Under mutation testing (``make mutation``, mutmut sets MUTANT_UNDER_TEST), the mutated
+#: module cannot be its own parsing process (it imports mutmut, which ``python -I -S`` does not
+#: see), so :func:`_parse_here_under_mutmut` runs the parsing process's code in this process.
+UNDER_MUTMUT = "MUTANT_UNDER_TEST" in os.environ
+#: The tests that need the parsing process itself: nesting beyond Python's parser (in this
+#: process a RecursionError inside ``ast`` can break every later parse, python/cpython#106905),
+#: and parses from 8 threads at once (each parsing process writes its own stdout).
+NEEDS_ITS_OWN_PROCESS = ("test_a_too_deep_cell_is_dropped_and_the_others_kept",
+                         "test_a_too_deep_py_file_is_a_clear_error",
+                         "test_no_two_threads_parse_at_once")
+
+
+@pytest.fixture(autouse=True)
+def _parse_here_under_mutmut(request, monkeypatch):
+    """Only under mutmut: ``load_submission``'s child process replaced by its code
+    (``_parse_in_this_process``, its limits left out) run here; the reply is the same JSON."""
+    if not UNDER_MUTMUT:
+        return
+    if request.node.originalname in NEEDS_ITS_OWN_PROCESS:
+        pytest.skip("needs the parsing process (not run under mutation testing)")
+    import contextlib
+    import io
+    import resource
+    import subprocess
+    import types
+
+    from lab.grading import source
+
+    def run(cmd, **kwargs):
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            source._parse_in_this_process(cmd[-2:])
+        return subprocess.CompletedProcess(cmd, 0, out.getvalue().encode(), b"")
+
+    monkeypatch.setattr(resource, "setrlimit", lambda *args: None)
+    monkeypatch.setattr(source, "subprocess", types.SimpleNamespace(
+        run=run, DEVNULL=subprocess.DEVNULL, TimeoutExpired=subprocess.TimeoutExpired))
+
 ROT_X = """\
 def rot_x(alpha):
     c, s = np.cos(alpha), np.sin(alpha)
