@@ -58,7 +58,8 @@ frame from the world origin at q = 0):
 
 - axes are *parallel* when ‖z_i × z_{i+1}‖ < 1e-9 (dimensionless);
 - non-parallel axes *intersect* when their distance is below 1e-9 s;
-- parallel axes *coincide* when their distance is below 1e-9 s;
+- parallel axes *coincide* when their distance is below 1e-9 s (that distance, taken as 0, is
+  a snap: listed and counted in the tolerance);
 - *clean numbers*: lengths within 1e-9 s of 0 or of a multiple of 0.1 mm, and angles within
   1e-9 rad of a multiple of π/12, are stored (and print) as that number, so that a table reads
   like the lecture's even for a model with rounded numbers (a URDF's ``rpy="1.57079632679 0 0"``
