@@ -56,7 +56,6 @@ def score_figure(rows, exercises: Sequence[int]):
             edgecolor="white")
     ax.set_xlabel(say("classrun.report_axis_score", top=format_points(top)))
     ax.set_ylabel(say("classrun.report_axis_students"))
-    ax.set_title(say("classrun.report_distribution"))
     ax.yaxis.get_major_locator().set_params(integer=True)
     fit_fonts(fig)
     return fig

@@ -109,9 +109,10 @@ def _read_progress(csv_path) -> dict[str, object]:
             records[record["name"]] = _result_from(record)
         except (ValueError, KeyError, TypeError):
             continue
-    from lab.grading.report import csv_cell, safe_name
+    from lab.grading.report import csv_cell
 
-    return {name: r for name, r in records.items() if csv_cell(safe_name(name)) in in_book}
+    return {name: r for name, r in records.items()
+            if csv_cell(gradebook.display_name(name)) in in_book}
 
 
 def _append_line(path: Path, line: str) -> None:
@@ -148,13 +149,14 @@ class _Progress:
                             "[{elapsed}<{remaining}] {postfix}")
 
     def done(self, row: ClassRow, seconds: float) -> None:
-        from lab.grading.report import format_points, safe_name
+        from lab.grading.report import format_points
 
         self.k += 1
         r = row.result
         score = (f"{format_points(r.score)}/{format_points(r.max_score)}"
                  if r is not None and not r.error else "-")
-        line = say("classrun.line", k=self.k, total=self.total, name=safe_name(row.name),
+        line = say("classrun.line", k=self.k, total=self.total,
+                   name=gradebook.display_name(row.name),
                    score=score, status=say(f"classrun.status.{gradebook.status_code(row)}"),
                    seconds=f"{seconds:.1f}")
         if self.bar is not None:  # the bar, the last student beside it
@@ -430,7 +432,7 @@ def summary(rows: Sequence[ClassRow], seconds: float, jobs: int) -> str:
     status and what the gradebook's notes say)."""
     import statistics
 
-    from lab.grading.report import _isolation_lines, display_width, format_points, pad, safe_name
+    from lab.grading.report import _isolation_lines, display_width, format_points, pad
 
     graded = [row.result for row in rows if row.result is not None and not row.result.error]
     head = say("report.class_head", count=len(rows), seconds=f"{seconds:.1f}", jobs=jobs)
@@ -451,7 +453,7 @@ def summary(rows: Sequence[ClassRow], seconds: float, jobs: int) -> str:
     similar = sum(1 for r in graded if getattr(r.similarity, "flagged", False))
     if similar:
         head += say("report.class_similar", count=similar)
-    names = [safe_name(row.name) for row in rows]
+    names = [gradebook.display_name(row.name) for row in rows]
     width = max((display_width(n) for n in names), default=7)
     lines = []
     for name, row, code in zip(names, rows, codes, strict=True):

@@ -84,8 +84,9 @@ def feedback_html(row) -> str:
     language in use."""
     from lab.grading import report
     from lab.grading.attempt import not_attempted
+    from lab.grading.gradebook import display_name
 
-    name = report.safe_name(row.name)
+    name = display_name(row.name)
     title = say("classrun.feedback_title", name=name)
     r = row.result
     if r is None:

@@ -30,8 +30,8 @@ from pathlib import Path
 
 from lab.locale import say
 
-__all__ = ["INCOMPLETE", "STATUSES", "ClassRow", "gradebook_text", "header", "read_rows",
-           "status_code"]
+__all__ = ["INCOMPLETE", "STATUSES", "ClassRow", "display_name", "gradebook_text", "header",
+           "read_rows", "status_code"]
 
 #: The status codes of a student's row.
 STATUSES = ("full marks", "partial", "not attempted", "error", "missing")
@@ -50,6 +50,14 @@ class ClassRow:
     result: object | None = None
     note: str = ""
     folder: str = ""  # the student's folder, for a missing row's reason
+
+
+def display_name(name: str) -> str:
+    """A student's name as shown: a folder entry's name through
+    :func:`lab.grading.report.safe_name` (its bytes when they are not UTF-8), one line."""
+    from lab.grading.report import safe_name, safe_text
+
+    return safe_text(name) if "/" in name or "\\" in name else safe_name(name)
 
 
 def status_code(row: ClassRow) -> str:
@@ -103,7 +111,7 @@ def header(exercises: Sequence[int], compared: bool) -> list[str]:
 
 
 def _cells(row: ClassRow, exercises: Sequence[int], compared: bool) -> list[str]:
-    from lab.grading.report import csv_cell, format_points, safe_name, safe_text, similarity_text
+    from lab.grading.report import csv_cell, format_points, safe_text, similarity_text
 
     r, status = row.result, status_code(row)
     scored = status not in ("error", "missing")
@@ -112,7 +120,7 @@ def _cells(row: ClassRow, exercises: Sequence[int], compared: bool) -> list[str]
         for n in exercises:
             mine = [c for c in r.checks if c.exercise == n]
             per[n] = format_points(sum(c.score for c in mine)) if mine else ""
-    return [csv_cell(safe_name(row.name)),
+    return [csv_cell(display_name(row.name)),
             format_points(r.score) if scored else "", format_points(r.max_score) if scored else "",
             *(per.get(n, "") for n in exercises), status, csv_cell(reason(row)),
             csv_cell(safe_text(getattr(r, "flag", "") or "")) if r is not None else "",
