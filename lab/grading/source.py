@@ -32,7 +32,8 @@ its number, its first line, the error and the functions it seems to define), so 
 name it first, as the cause of the functions the grader then finds missing.
 
 A notebook may record the exercise it is for in its metadata, as ``release`` writes it:
-``metadata["kinematics_lab"] = {"exercise": N}`` (or a list of numbers);
+``metadata["kinematics_lab"] = {"exercise": N}`` (N a whole number from 0 to 1 000 000, or a
+list of at most :data:`MAX_RECORDED` such numbers);
 :attr:`Submission.exercises` holds it (None when there is none, or for a ``.py``), and
 :attr:`Submission.exercises_note` says why a record that is not a number was ignored.
 
@@ -279,12 +280,15 @@ def _parse_in_this_process(argv: list[str]) -> int:
     per interpreter: a RecursionError inside it can leave that count off balance, and every
     later parse in the process then fails with "SystemError: AST constructor recursion depth
     mismatch" (python/cpython#106905)."""
-    import resource
-
-    memory = PARSE_LIMITS["memory_bytes"]
-    resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
-    cpu = PARSE_LIMITS["seconds"]
-    resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
+    try:
+        import resource
+    except ImportError:  # not POSIX (Windows): parsed without the limits
+        resource = None
+    if resource is not None:
+        memory = PARSE_LIMITS["memory_bytes"]
+        resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+        cpu = PARSE_LIMITS["seconds"]
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
     try:
         reply = {"ok": True, "submission": _submission_to_json(_load(Path(argv[1])))}
     except _Failure as exc:

@@ -10,6 +10,7 @@ large, too deep, links, FIFOs) are generated in tmp_path; each test names its or
 from __future__ import annotations
 
 import json
+import math
 import os
 
 import nbformat
@@ -509,3 +510,142 @@ def test_imports_outside_the_student_runtime_are_left_out(tmp_path):
     ns = _run(sub)  # runs here without lab, mujoco, IPython: only what the runtime has
     assert {"np", "os", "norm", "pi"} <= set(ns) and not {"lab", "A_x", "mujoco", "plt"} & set(ns)
     np.testing.assert_allclose(ns["rot_x"](0.3), lab_rot_x(0.3), atol=1e-15)
+
+
+# ---------------------------------------------------------------------------- what is kept
+# Oracle: the module doc's rules (kept: imports, definitions, constant assignments to plain
+# names, no-ops; dropped, each listed: everything else), on code written here. A dropped
+# statement never runs when the kept code is imported.
+
+STATEMENT = "(a top-level statement)"
+MAIN = '(an if __name__ == "__main__" block)'
+
+
+def test_an_annotated_assignment_with_a_call_is_dropped_and_never_runs(tmp_path):
+    """``X: T = call()`` is not a constant (a call): dropped and listed; importing the kept
+    code does not make the call (the marker file is not created). An annotation alone and an
+    annotated constant are kept."""
+    marker = tmp_path / "ran"
+    sub = load_submission(_py(tmp_path, (
+        "import pathlib\n"
+        f"P: object = pathlib.Path({str(marker)!r}).touch()\n"
+        "Q: int\n"
+        "R: float = 0.5\n"
+        "S: tuple = (1, (2, 3))\n"
+    )))
+    (line,) = sub.dropped
+    assert line.startswith("line 2: P: object = pathlib.Path(") and line.endswith(STATEMENT)
+    ns = _run(sub)
+    assert not marker.exists()
+    assert "P" not in ns and ns["R"] == 0.5 and ns["S"] == (1, (2, 3))
+    assert set(ns["__annotations__"]) == {"Q", "R", "S"}
+
+
+@pytest.mark.parametrize("code", [
+    "F = lambda x: x",
+    "G: object = lambda: 0",
+    "H = (1, lambda: 2)",
+    "I = [k for k in range(3)]",
+    "J = {k for k in range(3)}",
+    "K = {k: k for k in range(3)}",
+    "M = tuple(k for k in range(3))",
+    "N = sum(k for k in ())",
+    "O = (n := 3)",
+    "U = np.zeros(3)",
+    "V, W = divmod(7, 2)",
+])
+def test_a_value_that_computes_is_dropped(tmp_path, code):
+    """A lambda, a comprehension, a generator, ``:=`` or a call anywhere in the value: not a
+    constant; the assignment is dropped and listed, the name left undefined."""
+    sub = load_submission(_py(tmp_path, "import numpy as np\n" + code + "\n" + ROT_X))
+    assert sub.dropped == (f"line 2: {code} {STATEMENT}",)
+    name = code.split("=")[0].split(":")[0].split(",")[0].strip()
+    assert name not in _run(sub)
+    assert sub.functions == ("rot_x",)
+
+
+@pytest.mark.parametrize("code, names", [
+    ("A, B = 1, 2", {"A": 1, "B": 2}),
+    ("[C, D] = 3, 4", {"C": 3, "D": 4}),
+    ("E, *F = 1, 2, 3", {"E": 1, "F": [2, 3]}),
+    ("G = H = -5.5", {"G": -5.5, "H": -5.5}),
+    ("(I, (J, K)) = (1, (2, 3))", {"I": 1, "J": 2, "K": 3}),
+    ("L = np.pi / 2", {"L": math.pi / 2}),
+    ("M = {'a': [1, 2]}", {"M": {"a": [1, 2]}}),
+])
+def test_constants_to_plain_names_are_kept(tmp_path, code, names):
+    sub = load_submission(_py(tmp_path, "import math\nimport numpy as np\n" + code + "\n"))
+    assert sub.dropped == ()
+    ns = _run(sub)
+    assert {k: ns[k] for k in names} == names
+
+
+@pytest.mark.parametrize("code", ["X.y = 1", "X[0] = 1", "A = X.y = 1", "A, X[0] = 1, 2",
+                                  "X.y: int = 1", "A += 1", "del A"])
+def test_assignments_to_anything_but_plain_names_are_dropped(tmp_path, code):
+    sub = load_submission(_py(tmp_path, "X = [0]\nA = 0\n" + code + "\n"))
+    assert sub.dropped == (f"line 3: {code} {STATEMENT}",)
+    assert _run(sub)["X"] == [0] and _run(sub)["A"] == 0
+
+
+@pytest.mark.parametrize("test, main", [
+    ('__name__ == "__main__"', True),
+    ("'__main__' == __name__", True),
+    ('__name__ != "__main__"', False),
+    ('__name__ == "__main"', False),
+    ('name == "__main__"', False),
+    ('__name__ == "__main__" or X', False),
+    ('__name__ == "__main__" == X', False),
+    ('__name__ == __name__', False),
+    ('"__main__" == "__main__"', False),
+    ('__name__ is "__main__"', False),
+])
+def test_the_main_guard_is_named_as_such(tmp_path, test, main):
+    """Only ``if __name__ == "__main__":`` (either side) is a main guard; any other ``if`` is
+    a top-level statement. Either way the block is dropped and never runs."""
+    code = f"X = 1\nif {test}:\n    X = 2\n"
+    sub = load_submission(_py(tmp_path, code))
+    assert sub.dropped == (f"line 2: if {test}: {MAIN if main else STATEMENT}",)
+    assert _run(sub)["X"] == 1
+
+
+@pytest.mark.parametrize("line, why", [
+    ("  %matplotlib inline", "(a magic)"),
+    ("\t%time rot_x(0.1)", "(a magic)"),
+    ("    !ls -l", "(a shell command)"),
+    ("  files = !ls", "(a magic)"),
+    ("  t = %timeit rot_x(0.1)", "(a magic)"),
+    ("  rot_x?", "(a help request)"),
+    ("  ??np.cos", "(a help request)"),
+])
+def test_indented_magics_are_dropped_and_the_cell_kept(tmp_path, line, why):
+    """IPython runs a magic, a shell line or a help request written with indentation too; each
+    is dropped and named, and the rest of the cell is kept."""
+    sub = load_submission(_notebook(tmp_path, ["import numpy as np\n" + line + "\n" + ROT_X]))
+    assert sub.dropped == (f"cell 1, line 2: {line.strip()} {why}",)
+    assert sub.functions == ("rot_x",) and sub.broken == ()
+
+
+@pytest.mark.parametrize("value, exercises", [
+    (0, (0,)),
+    (10**6, (10**6,)),
+    (10**6 + 1, None),
+    (-1, None),
+    (1.0, None),
+    (None, None),
+    ([2, True], None),
+    ([2, "3"], None),
+    (list(range(32)), tuple(range(32))),
+    (list(range(33)), None),
+])
+def test_the_recorded_exercise_numbers_are_bounded(tmp_path, value, exercises):
+    """Oracle: the module doc (a whole number from 0 to 1 000 000, or a list of at most 32
+    such numbers; anything else records nothing, with a note)."""
+    sub = load_submission(_with_metadata(tmp_path, {"kinematics_lab": {"exercise": value}}))
+    assert sub.exercises == exercises
+    assert (sub.exercises_note is None) is (exercises is not None)
+
+
+def test_a_record_without_the_exercise_key_records_nothing(tmp_path):
+    sub = load_submission(_with_metadata(tmp_path, {"kinematics_lab": {"exercises": 1}}))
+    assert sub.exercises is None and "records no exercise number" in sub.exercises_note
