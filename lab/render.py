@@ -415,7 +415,8 @@ def render_sequence(model, qs, width: int = 800, height: int = 600, frames: bool
             data.qpos[:] = m.qpos0 if q is None else q
             mujoco.mj_forward(m, data)
             mujoco.mjv_updateScene(m, data, option, None, cam, mujoco.mjtCatBit.mjCAT_ALL, scene)
-            offsets = _frame_offsets(m, data, scene) if frames else None
+            avoid = _joint_axis_segments(m, data, joint_axis_length) if joint_axes else ()
+            offsets = _frame_offsets(m, data, scene, avoid) if frames else None
             if frames:
                 _add_frames(m, data, scene, offsets)
             # the sites' labels first: they keep their place
@@ -661,13 +662,14 @@ def _site_reach(model, data) -> np.ndarray:
     return _fan_radii(model, data, lengths) + lengths.max(axis=1)
 
 
-def frame_offsets(model, data, right, up) -> np.ndarray:
+def frame_offsets(model, data, right, up, avoid=()) -> np.ndarray:
     """Where (world offset from the site, m; shape (nsite, 3)) ``render`` draws each site's
     triad, seen with the picture's ``right`` and ``up`` unit vectors: 0 for a site alone;
     the sites of a group that coincide (:func:`site_groups`) evenly around their origin in the
     picture's plane, :data:`FAN_RADIUS` drawn triad lengths from it, the fan turned (in 15°
-    steps) to keep its triads farthest, on the picture, from the other sites and the geoms'
-    centres."""
+    steps) to keep its triads farthest, on the picture, from the other sites, the geoms'
+    centres and the world segments ``avoid`` ((start, end) pairs: the joint axes' lines, where
+    they are drawn, :func:`_joint_axis_segments`)."""
     import mujoco
 
     lengths = _drawn_lengths(model, data) if model.nsite else np.zeros((0, 3))
@@ -684,12 +686,15 @@ def frame_offsets(model, data, right, up) -> np.ndarray:
         others = [data.site_xpos[k] for k in range(model.nsite) if k not in g]
         others += [data.geom_xpos[j] for j in solid]
         near = (np.array(others) - origin) @ plane.T if others else np.zeros((0, 2))
+        lines = [((np.asarray(a) - origin) @ plane.T, (np.asarray(b) - origin) @ plane.T)
+                 for a, b in avoid]
         best, best_room = 0.0, -np.inf
         for start in np.deg2rad(np.arange(0.0, 360.0, 15.0)):
             angles = start + 2 * np.pi * np.arange(len(g)) / len(g)
             tips = radii[g[0]] * np.column_stack([np.cos(angles), np.sin(angles)])
             room = (np.min(np.linalg.norm(tips[:, None] - near[None], axis=-1))
-                    if len(near) else 0.0)
+                    if len(near) else 0.0 if not lines else np.inf)
+            room = min([room] + [_segment_distance(tips, a, b) for a, b in lines])
             if room > best_room + 1e-9:
                 best, best_room = start, room
         for j, k in enumerate(g):
@@ -698,12 +703,32 @@ def frame_offsets(model, data, right, up) -> np.ndarray:
     return offsets
 
 
-def _frame_offsets(model, data, scene) -> np.ndarray:
+def _frame_offsets(model, data, scene, avoid=()) -> np.ndarray:
     import mujoco
 
     cam = mujoco.mjv_averageCamera(scene.camera[0], scene.camera[1])
     forward, up = np.array(cam.forward, dtype=float), np.array(cam.up, dtype=float)
-    return frame_offsets(model, data, np.cross(forward, up), up)
+    return frame_offsets(model, data, np.cross(forward, up), up, avoid)
+
+
+def _segment_distance(points, a, b) -> float:
+    """The least distance from the 2-D ``points`` (n, 2) to the segment from ``a`` to ``b``."""
+    u = b - a
+    t = np.clip((points - a) @ u / max(float(u @ u), 1e-300), 0.0, 1.0)
+    return float(np.min(np.linalg.norm(points - a - t[:, None] * u, axis=-1)))
+
+
+#: How far beyond each end (in units of its length) a joint axis's line is kept clear of a
+#: fan of coinciding triads: its label is written there.
+AXIS_LABEL_ROOM = 0.2
+
+
+def _joint_axis_segments(model, data, half_length) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Each line of :func:`joint_axis_lines` as a (start, end) world segment, longer by
+    :data:`AXIS_LABEL_ROOM` at both ends, for :func:`frame_offsets` to keep the fanned
+    triads off the drawn axes and their labels."""
+    return [(start - AXIS_LABEL_ROOM * (end - start), end + AXIS_LABEL_ROOM * (end - start))
+            for *_, start, end in joint_axis_lines(model, data, half_length)]
 
 
 def _add_frames(model, data, scene, offsets) -> None:

@@ -630,3 +630,42 @@ def test_cli_render_help_names_the_formats_and_backgrounds(capsys):
         main(["render", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert "JPEG" in text and "--background {dark,light}" in text and "q1, q2" in text
+
+
+@pytest.mark.parametrize("name", ["rrr", "puma560"])
+def test_fanned_triads_keep_off_the_drawn_joint_axes(name):
+    """Oracle: geometry of MuJoCo's joint axes (xanchor, xaxis: joint_axis_lines) seen along
+    the default camera's view (its right and up vectors): with ``joint_axes=True`` each
+    triad fanned out of a coinciding group (the RRR's and the PUMA's shoulder at q = 0, where
+    axes q1 and q2 pass through the fan's centre) is drawn at least a quarter of the fan's
+    radius, in the picture's plane, from every axis's line and the room beyond its end where
+    its label goes; without the axes the fan may lie on them (the PUMA's does)."""
+    from lab.render import (
+        _drawn_lengths,
+        _fan_radii,
+        _joint_axis_segments,
+        _segment_distance,
+        frame_offsets,
+        site_groups,
+    )
+
+    m, d = _mujoco_data(robots.model_path(name), 0.0)  # q = 0
+    cam = free_camera(m, d.qpos.copy())
+    el, az = np.deg2rad(cam.elevation), np.deg2rad(cam.azimuth)
+    up = np.array([-np.sin(el) * np.cos(az), -np.sin(el) * np.sin(az), np.cos(el)])
+    forward = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+    right = np.cross(forward, up)
+    plane = np.array([right, up])
+    radii = _fan_radii(m, d, _drawn_lengths(m, d))
+    segments = _joint_axis_segments(m, d, None)
+
+    def least_gap(offsets):
+        fanned = [k for g in site_groups(m, d) if len(g) > 1 for k in g]
+        assert fanned
+        return min(_segment_distance((plane @ (d.site_xpos[k] + offsets[k]))[None],
+                                     plane @ a, plane @ b) / radii[k]
+                   for k in fanned for a, b in segments)
+
+    assert least_gap(frame_offsets(m, d, right, up, segments)) >= 0.25
+    if name == "puma560":
+        assert least_gap(frame_offsets(m, d, right, up)) < 0.05
