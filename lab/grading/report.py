@@ -404,6 +404,12 @@ def format_report(result: GradeResult) -> str:
     grades are published). Then the statements the grader dropped, then the total. Every
     student-derived text in it has been through :func:`safe_text`.
     """
+    from lab.grading.attempt import not_attempted
+
+    if not_attempted(result):  # an empty or untouched notebook: one line (issue 17)
+        from lab.grading.feedback import one_line_report
+
+        return one_line_report(result)
     broken = broken_lines(result)
     out = [say("report.grading", name=safe_name(result.submission)),
            *(["", *broken, ""] if broken else []),

@@ -43,10 +43,14 @@ work when the real paths are unreadable.
 import builtins
 import json
 import os
-import resource
 import signal
 import sys
 import types
+
+try:
+    import resource
+except ImportError:  # not POSIX (Windows): no resource limits; the probe reports the run
+    resource = None
 
 # Captured before any student code runs: a submission that monkeypatches these modules changes
 # what *it* sees, not what the worker uses to convert its results.
@@ -93,6 +97,10 @@ def _close_protocol_in_child():
 
 
 def _set_limits(limits, nproc):
+    """The resource limits; False where the platform has none (no ``resource`` module)."""
+    if resource is None:
+        return False
+
     def lim(which, soft, hard=None):
         resource.setrlimit(which, (soft, soft if hard is None else hard))
 
@@ -102,6 +110,7 @@ def _set_limits(limits, nproc):
     lim(resource.RLIMIT_FSIZE, limits["file_bytes"])
     if nproc is not None:
         lim(resource.RLIMIT_NPROC, nproc)
+    return True
 
 
 def _libc():
@@ -436,8 +445,8 @@ def main():
         limits = init["limits"]
         landlock = _load_sibling("landlock") if init.get("landlock") else None
         seccomp = _load_sibling("seccomp") if init.get("seccomp") else None
-        _set_limits(limits, init.get("nproc"))
-        measures.append("rlimits")
+        if _set_limits(limits, init.get("nproc")):
+            measures.append("rlimits")
         root = init.get("uid") is not None
         scratch, parent = os.getcwd(), init["parent"]
         if root and init.get("namespaces"):
@@ -478,7 +487,7 @@ def main():
             _drop(init["uid"], init["gid"], measures)
         _parent_death_signal(parent, measures)
         os.register_at_fork(after_in_child=_close_protocol_in_child)
-        if init.get("open_files"):
+        if init.get("open_files") and resource is not None:
             resource.setrlimit(resource.RLIMIT_NOFILE, (init["open_files"], init["open_files"]))
         if seccomp is not None:
             try:

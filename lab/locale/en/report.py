@@ -36,8 +36,8 @@ MESSAGES = {
     "report.total": "Total: {score}/{top}",
     "report.full_marks": "  — full marks",
     "report.sandbox": "Sandbox: {summary}",
-    "report.not_isolated": "WARNING: this run is not isolated, so it is not an official grade: "
-                           "{summary}",
+    "report.not_isolated": "WARNING: this run is not isolated, so it is a self-check, not an "
+                           "official grade (details: grade --check-isolation).",
     "report.graded_file": "Graded file: {name}",
     "report.score": "Score: {score}/{top}",
     "report.test_name": "Exercise {n}: {name}",

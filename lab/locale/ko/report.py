@@ -35,8 +35,8 @@ MESSAGES = {
     "report.total": "총점: {score}/{top}",
     "report.full_marks": "  — 만점",
     "report.sandbox": "샌드박스: {summary}",
-    "report.not_isolated": "경고: 이번 실행은 격리되지 않았으므로 공식 성적이 아닙니다: "
-                           "{summary}",
+    "report.not_isolated": "참고: 이번 실행은 격리되지 않았으므로 자가 점검일 뿐 공식 성적이 "
+                           "아닙니다 (자세히: grade --check-isolation).",
     "report.graded_file": "채점한 파일: {name}",
     "report.score": "점수: {score}/{top}",
     "report.test_name": "연습 {n}: {name}",
