@@ -26,6 +26,9 @@ README_OUTPUTS = (
     "submissions/alice.ipynb",  # grade submissions/ …
     "grades.csv",  # grade … --csv grades.csv
     "similar.html",  # grade … --similarity-report similar.html
+    "feedback/alice.html",  # grade … --feedback feedback/
+    "class.html",  # grade … --report class.html
+    ".grades.csv.progress.jsonl",  # an interrupted grade … --csv grades.csv (--resume)
     "autograder-ex1.zip",  # gradescope --all
     "results.json",  # grade … --json results.json
     "rrr.png",  # render (MODEL.png in the working folder)
