@@ -7,8 +7,10 @@
 - the isolation's cost: one worker start (interpreter, numpy, the layers, the import of the
   submission and one call), median of 15, with each set of layers in the same process run.
 
-Targets on this 2-core machine: one exercise under 2 s, a class of 50 under 60 s. Run with
-``python benchmarks/bench_grade.py [--class-size N] [--jobs J]``.
+Targets (issue 17), on a quiet 2-core machine: one exercise's self-grade <= 1.5 s, a class of 50
+<= 30 s on 2 jobs; each figure is printed beside its target, with MISSED when it is over, and
+the load average before and after (a loaded machine misses them: say so beside the numbers).
+Run with ``python benchmarks/bench_grade.py [--class-size N] [--jobs J] [--exercise N …]``.
 """
 
 from __future__ import annotations
@@ -60,6 +62,23 @@ def worker_start(layers: str | None, repeat: int = 15) -> float:
     return statistics.median(times)
 
 
+#: The targets, in seconds.
+SELF_GRADE_TARGET = 1.5
+CLASS_OF_50_TARGET = 30.0
+
+
+def against(seconds: float, target: float) -> str:
+    """``seconds`` beside ``target``: met, or MISSED and by how much."""
+    if seconds <= target:
+        return f"(target <= {target:g} s: met)"
+    return f"(target <= {target:g} s: MISSED by {seconds - target:.2f} s)"
+
+
+def load() -> str:
+    one, five, fifteen = os.getloadavg()
+    return f"load average {one:.2f} {five:.2f} {fifteen:.2f} on {os.cpu_count()} cores"
+
+
 def isolation_overhead() -> None:
     print("one worker start + one call, median of 15 (the isolation's cost):")
     bare = worker_start("")
@@ -74,14 +93,19 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--class-size", type=int, default=50)
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--exercise", type=int, action="append", metavar="N",
+                        help="time the self-grade of these exercises only (default: all)")
+    parser.add_argument("--no-isolation-overhead", action="store_true")
     args = parser.parse_args(argv)
-    isolation_overhead()
+    print(f"before: {load()}")
+    if not args.no_isolation_overhead:
+        isolation_overhead()
     print("one exercise, `python -m lab grade solution.py --exercise N`, best of 3:")
     from lab.grading.grader import CHECKS_DIR, exercise_functions
 
-    for n in sorted(exercise_functions(CHECKS_DIR)):
+    for n in args.exercise or sorted(exercise_functions(CHECKS_DIR)):
         best = min(run(["grade", str(SOLUTION), "--exercise", str(n)]) for _ in range(3))
-        print(f"  exercise {n}: {best:5.2f} s   (target < 2 s)")
+        print(f"  exercise {n}: {best:5.2f} s   {against(best, SELF_GRADE_TARGET)}")
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp) / "class"
         folder.mkdir()
@@ -93,10 +117,12 @@ def main(argv=None) -> None:
                                                                                str(n))]
         seconds = run(["grade", str(folder), "--jobs", str(args.jobs), "--csv",
                        str(Path(tmp) / "grades.csv"), *assignment])
-        rows = (Path(tmp) / "grades.csv").read_text(encoding="utf-8").count("\n") - 1
+        rows = (Path(tmp) / "grades.csv").read_text(encoding="utf-8-sig").count("\n") - 1
+    target = CLASS_OF_50_TARGET * args.class_size / 50
     print(f"a class of {args.class_size} (all exercises), --jobs {args.jobs}: {seconds:.1f} s "
-          f"({seconds / args.class_size:.2f} s per submission; {rows} gradebook rows; "
-          f"target < 60 s)")
+          f"({seconds / args.class_size:.2f} s per submission; {rows} gradebook rows) "
+          f"{against(seconds, target)}")
+    print(f"after: {load()}")
 
 
 if __name__ == "__main__":

@@ -333,7 +333,8 @@ def class_rows(target, jobs: int, json_path, csv_path, lang: str, *, similarity_
          *(("the class report", p, False) for p in ([class_html] if class_html else []))],
         paths)
     similarity = grader._similarity_module(required=bool(html))
-    done = _read_progress(csv_path) if resume else {}
+    done = {name: r for name, r in (_read_progress(csv_path) if resume else {}).items()
+            if sorted(r.exercises or ()) == exercises}  # another assignment's: graded again
     per_student = [out / f"{_file_name(e.name)}{suffix}" for e in entries
                    for out, suffix in ((folder, ".json"), (feedback, ".html")) if out is not None]
     if not resume:

@@ -968,8 +968,14 @@ def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
                     *(("the gradebook", p, False) for p in csv_out)], [target])
     _remove_stale(json_out + csv_out)
     official = bool(json_out) or options.get("hidden_dir") is not None
-    isolation = verify_isolation(official, **options)
-    result = replace(grade(target, lang=lang, **options), isolation=isolation)
+    if official:  # the probe must pass before any student code runs
+        isolation = verify_isolation(official, **options)
+        result = replace(grade(target, lang=lang, **options), isolation=isolation)
+    else:  # a self-check only reports the probe: it runs beside the grading (issue 17, item 7)
+        with ThreadPoolExecutor(max_workers=1) as pool:
+            probe = pool.submit(verify_isolation, False, **options)
+            graded = grade(target, lang=lang, **options)
+            result = replace(graded, isolation=probe.result())
     for out in json_out:
         with _doing("write the results file", out):
             report.write_json_atomic(result.to_gradescope(), out)
