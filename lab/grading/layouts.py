@@ -138,7 +138,8 @@ def layout_of(name: str, is_folder: bool) -> tuple[str, str, str]:
 def _nbgrader_root(folder: Path) -> Path:
     """``submitted/`` when ``folder`` is an nbgrader course folder, else ``folder``."""
     inner = folder / "submitted"
-    if _is_dir(inner) and not any(_candidate(p) for p in folder.iterdir()):
+    if _is_dir(inner) and ((folder / "nbgrader_config.py").is_file()
+                           or not any(_candidate(p) for p in folder.iterdir())):
         return inner
     return folder
 

@@ -92,11 +92,12 @@ def test_blackboard_download(tmp_path):
 @pytest.mark.parametrize("give", ["course", "submitted"])
 def test_nbgrader_submitted(tmp_path, give):
     """Oracle: nbgrader's exchange layout: submitted/STUDENT/ASSIGNMENT/NAME.ipynb; the course
-    folder or its submitted/ folder may be given; timestamp.txt is no submission; the file
+    folder (with its nbgrader_config.py) or its submitted/ folder may be given; timestamp.txt
+    is no submission; the file
     naming the assignment's exercise is chosen over another assignment's."""
     touch(tmp_path, "submitted/kim/ps1/ex1_rotations.ipynb", "submitted/kim/ps1/timestamp.txt",
           "submitted/kim/ps2/ex2_euler.ipynb", "submitted/lee/ps1/timestamp.txt",
-          "source/ps1/ex1_rotations.ipynb")
+          "source/ps1/ex1_rotations.ipynb", "nbgrader_config.py")
     folder = tmp_path / "submitted" if give == "submitted" else tmp_path
     got = {e.name: (e.path.relative_to(tmp_path).as_posix() if e.path else None, e.layout)
            for e in class_entries(folder, (1,))}
