@@ -93,8 +93,8 @@ def test_blackboard_download(tmp_path):
 def test_nbgrader_submitted(tmp_path, give):
     """Oracle: nbgrader's exchange layout: submitted/STUDENT/ASSIGNMENT/NAME.ipynb; the course
     folder (with its nbgrader_config.py) or its submitted/ folder may be given; timestamp.txt
-    is no submission; the file
-    naming the assignment's exercise is chosen over another assignment's."""
+    is no submission; the file naming the assignment's exercise is chosen over another
+    assignment's."""
     touch(tmp_path, "submitted/kim/ps1/ex1_rotations.ipynb", "submitted/kim/ps1/timestamp.txt",
           "submitted/kim/ps2/ex2_euler.ipynb", "submitted/lee/ps1/timestamp.txt",
           "source/ps1/ex1_rotations.ipynb", "nbgrader_config.py")
