@@ -45,6 +45,7 @@ __all__ = [
     "dh_view",
     "draw_frame",
     "illustrative_q",
+    "origins_seen_apart",
     "plot_cardan_rates",
     "plot_chain",
     "plot_dh_parameters",
@@ -751,8 +752,11 @@ def illustrative_q(chain: Chain, angle: float = 0.35) -> np.ndarray:
     Stanford arm's q_3 > 0 puts its wrist off the shoulder), as many revolute joints as
     possible turned by ±``angle`` rad (so their θ arcs show where θ's offset is 0), the
     others at 0, such that one view sees every α and θ arc at least
-    :data:`DH_MIN_ARC_VIEW_ANGLE` degrees off its plane (:func:`dh_view`); the first such
-    choice, most joints turned first (signs alternating)."""
+    :data:`DH_MIN_ARC_VIEW_ANGLE` degrees off its plane (:func:`dh_view`): most joints turned
+    first, and of the choices with that many turned (either sign each; alternating signs
+    first), the one whose view
+    shows the frame origins least foreshortened (:func:`origins_seen_apart`; the PUMA's
+    first choice, q_5 = 0, is seen from behind with its wrist over its shoulder)."""
     import itertools
 
     if not isinstance(chain, Chain):
@@ -768,16 +772,38 @@ def illustrative_q(chain: Chain, angle: float = 0.35) -> np.ndarray:
     need = math.sin(math.radians(DH_MIN_ARC_VIEW_ANGLE))
     best, best_sine = None, -1.0
     for turned in range(len(revolute), -1, -1):
-        for which in itertools.combinations(revolute, turned):
+        passing = []
+        for which, flips in itertools.product(itertools.combinations(revolute, turned),
+                                              itertools.product((1, -1), repeat=turned)):
             q = base.copy()
-            for j, k in enumerate(which):
-                q[k] = angle if j % 2 == 0 else -angle
+            for j, (k, flip) in enumerate(zip(which, flips, strict=True)):
+                q[k] = flip * (angle if j % 2 == 0 else -angle)
             sine = _best_arc_view_sine(_arc_normals(mod, q))
             if sine >= need:
-                return q
+                passing.append(q)
             if sine > best_sine:
                 best, best_sine = q, sine
+        if passing:
+            seen = [origins_seen_apart(mod, q) for q in passing]
+            return passing[int(np.argmax(np.round(seen, 9)))]  # ties: the first
     return best
+
+
+def origins_seen_apart(chain: Chain, q) -> float:
+    """How little the view :func:`plot_dh_parameters` picks at ``q`` foreshortens the frame
+    origins: the smallest, over pairs of distinct origins of the (modified) frames, of their
+    distance across the view direction over their distance (1: every pair seen at full
+    length; 0: one origin drawn over another)."""
+    mod = chain.to_modified() if chain.convention != "modified" else chain
+    q = mod.check_q(q)
+    rows = dh_parameters(mod, q)
+    origins = mod.frames(q)[:, :3, 3]
+    view = _view_vector(*dh_view(_arc_normals(mod, q),
+                                 points=np.vstack([origins, [r["m"] for r in rows]])))
+    ratios = [np.linalg.norm(d - (d @ view) * view) / np.linalg.norm(d)
+              for i in range(len(origins)) for j in range(i)
+              if np.linalg.norm(d := origins[i] - origins[j]) > 1e-9]
+    return float(min(ratios, default=1.0))
 
 
 def _arc_head(ax, arc, colour) -> None:

@@ -737,3 +737,26 @@ def test_illustrative_q_turns_joints_and_extends_slides_and_has_a_good_view(chai
     normals = [r["x_prev"] for r in rows if abs(r["alpha"]) > 1e-12]
     normals += [r["z"] for r in rows if abs(r["theta"]) > 1e-12]
     assert min(abs(n @ v) for n in normals) >= np.sin(np.radians(33.0)) - 1e-12
+
+
+@pytest.mark.parametrize("chain", [robots.stanford_arm(), robots.scara(), robots.puma560()],
+                         ids=["stanford", "scara", "puma560"])
+def test_illustrative_q_is_seen_with_its_frame_origins_apart(chain):
+    """Oracle: geometry of the drawn figure: the frame origins (Chain.frames at
+    illustrative_q) and the view direction from the 3-D axes' elev and azim (matplotlib's
+    orthographic v = (cos e cos a, cos e sin a, sin e)): every pair of distinct origins is
+    seen at ≥ 0.6 of its length across the view, so no origin is drawn near another one
+    that is far from it (the PUMA's wrist over its shoulder, as from azim −114° at q_5 = 0,
+    is 0.38)."""
+    q = plots.illustrative_q(chain)
+    fig = plots.plot_dh_parameters(chain, q)
+    e, a = np.radians(fig.axes[0].elev), np.radians(fig.axes[0].azim)
+    plt.close(fig)
+    v = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    mod = chain.to_modified() if chain.convention != "modified" else chain
+    origins = mod.frames(q)[:, :3, 3]
+    pairs = [origins[i] - origins[j] for i in range(len(origins)) for j in range(i)]
+    ratios = [np.linalg.norm(d - (d @ v) * v) / np.linalg.norm(d) for d in pairs
+              if np.linalg.norm(d) > 1e-9]
+    assert min(ratios) >= 0.6
+    assert plots.origins_seen_apart(chain, q) == pytest.approx(min(ratios), abs=1e-12)
