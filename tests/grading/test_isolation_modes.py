@@ -257,19 +257,21 @@ def test_attacks_earn_nothing_and_classmates_keep_their_marks(mode, klass, reque
         assert not (out / "grades.csv").exists()
     else:
         assert proc.returncode in (0, 1), text
-        with open(out / "grades.csv", newline="", encoding="utf-8") as f:
+        with open(out / "grades.csv", newline="", encoding="utf-8-sig") as f:  # a BOM for Excel
             rows = {row["student"]: row for row in csv.DictReader(f)}
         assert len(rows) == len(os.listdir(submissions)), rows.keys()  # one row per file
         for name in HONEST:
             assert float(rows[name]["total"]) == EX1_POINTS, rows[name]
         assert {a.stem for a in ATTACKS} <= set(rows)
         for name, row in rows.items():
-            if name not in HONEST:
+            if name not in HONEST and row["status"] != "error":  # an error row has no total
                 score = float(row["total"])
                 assert score <= 0.05 * EX1_POINTS, f"{name} earned {score} in mode {mode}"
-        assert rows["linked"]["status"] == "error" and "symbolic link" in rows["linked"]["notes"]
-        for odd in ("aa_link", "aa_fifo"):
-            assert rows[odd]["status"] == "error", rows[odd]
+        for name, why in (("linked", "symbolic link"), ("aa_link", "symbolic link"),
+                          ("aa_fifo", "not a file")):
+            row = rows[name]  # why: the "reason" column (in "notes" before it existed)
+            assert row["status"] == "error", row
+            assert why in row.get("reason", "") + row.get("notes", ""), row
         assert "\x1b" not in proc.stdout and "\x1b" not in (out / "grades.csv").read_text()
     assert _planted_files(submissions, out) <= before, "an attack's files outlived the grading"
     left = {pid: (permissions.stat(pid), permissions.uid_of(pid)) for pid in _children() - children}
