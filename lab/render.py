@@ -667,9 +667,10 @@ def frame_offsets(model, data, right, up, avoid=()) -> np.ndarray:
     triad, seen with the picture's ``right`` and ``up`` unit vectors: 0 for a site alone;
     the sites of a group that coincide (:func:`site_groups`) evenly around their origin in the
     picture's plane, :data:`FAN_RADIUS` drawn triad lengths from it, the fan turned (in 15°
-    steps) to keep its triads farthest, on the picture, from the other sites, the geoms'
-    centres and the world segments ``avoid`` ((start, end) pairs: the joint axes' lines, where
-    they are drawn, :func:`_joint_axis_segments`)."""
+    steps) to keep its triads :data:`AXIS_CLEARANCE` fan radii off the world segments
+    ``avoid`` ((start, end) pairs: the joint axes' lines, where they are drawn,
+    :func:`_joint_axis_segments`) as far as it can, and then farthest, on the picture, from
+    the other sites and the geoms' centres."""
     import mujoco
 
     lengths = _drawn_lengths(model, data) if model.nsite else np.zeros((0, 3))
@@ -688,15 +689,18 @@ def frame_offsets(model, data, right, up, avoid=()) -> np.ndarray:
         near = (np.array(others) - origin) @ plane.T if others else np.zeros((0, 2))
         lines = [((np.asarray(a) - origin) @ plane.T, (np.asarray(b) - origin) @ plane.T)
                  for a, b in avoid]
-        best, best_room = 0.0, -np.inf
+        best, best_clear, best_room = 0.0, -np.inf, -np.inf
         for start in np.deg2rad(np.arange(0.0, 360.0, 15.0)):
             angles = start + 2 * np.pi * np.arange(len(g)) / len(g)
             tips = radii[g[0]] * np.column_stack([np.cos(angles), np.sin(angles)])
             room = (np.min(np.linalg.norm(tips[:, None] - near[None], axis=-1))
-                    if len(near) else 0.0 if not lines else np.inf)
-            room = min([room] + [_segment_distance(tips, a, b) for a, b in lines])
-            if room > best_room + 1e-9:
-                best, best_room = start, room
+                    if len(near) else 0.0)
+            # first clear of the drawn axes (AXIS_CLEARANCE fan radii), then the most room
+            clear = min([AXIS_CLEARANCE * radii[g[0]]]
+                        + [_segment_distance(tips, a, b) for a, b in lines])
+            if clear > best_clear + 1e-9 or (clear > best_clear - 1e-9
+                                             and room > best_room + 1e-9):
+                best, best_clear, best_room = start, clear, room
         for j, k in enumerate(g):
             angle = best + 2 * np.pi * j / len(g)
             offsets[k] = radii[k] * (np.cos(angle) * right + np.sin(angle) * up)
@@ -721,6 +725,9 @@ def _segment_distance(points, a, b) -> float:
 #: How far beyond each end (in units of its length) a joint axis's line is kept clear of a
 #: fan of coinciding triads: its label is written there.
 AXIS_LABEL_ROOM = 0.2
+#: How far (fan radii, in the picture's plane) :func:`frame_offsets` keeps a fanned triad's
+#: origin from a drawn joint axis where it can: that first, then the most room.
+AXIS_CLEARANCE = 0.4
 
 
 def _joint_axis_segments(model, data, half_length) -> list[tuple[np.ndarray, np.ndarray]]:
