@@ -316,6 +316,9 @@ def test_the_issue_18_measures_can_fail():
     png = b"\x89PNG\r\n\x1a\n" + b"\0\0\0\rIHDR" + struct.pack(">II", 320, 240) + b"\0" * 40
     out = {"data": {"image/png": base64.b64encode(png).decode()}}
     assert style.narrow_renders([out]) == ["png 320 px < 800 px"]
+    gif = b"GIF89a" + struct.pack("<HH", 320, 240) + b"\0" * 40  # show_animation(width=320)
+    assert style.narrow_renders([{"data": {"image/gif": base64.b64encode(gif).decode()}}]) == [
+        "gif 320 px < 480 px"]
 
 
 # ---------------------------------------------------------------------------- the runner
