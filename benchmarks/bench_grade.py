@@ -29,11 +29,23 @@ SOLUTION = ROOT / "tests" / "grading" / "solutions" / "solution.py"
 WRONG = sorted((ROOT / "tests" / "grading" / "wrong").glob("*.py"))
 
 
+#: The CPU seconds (user + system) of the last :func:`run`, its processes and theirs.
+LAST_CPU = [0.0]
+
+
 def run(args: list[str]) -> float:
+    """Wall-clock seconds of ``python -m lab ARGS``; its CPU seconds in :data:`LAST_CPU` (on a
+    loaded machine the wall clock grows with the load, the CPU seconds much less)."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-m", "lab", *args], cwd=ROOT, capture_output=True,
                    check=False)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    LAST_CPU[0] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall
 
 
 def worker_start(layers: str | None, repeat: int = 15) -> float:
@@ -104,8 +116,10 @@ def main(argv=None) -> None:
     from lab.grading.grader import CHECKS_DIR, exercise_functions
 
     for n in args.exercise or sorted(exercise_functions(CHECKS_DIR)):
-        best = min(run(["grade", str(SOLUTION), "--exercise", str(n)]) for _ in range(3))
-        print(f"  exercise {n}: {best:5.2f} s   {against(best, SELF_GRADE_TARGET)}")
+        best, cpu = min((run(["grade", str(SOLUTION), "--exercise", str(n)]), LAST_CPU[0])
+                        for _ in range(3))
+        print(f"  exercise {n}: {best:5.2f} s   {against(best, SELF_GRADE_TARGET)}  "
+              f"[{cpu:.2f} CPU s]")
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp) / "class"
         folder.mkdir()
@@ -121,7 +135,8 @@ def main(argv=None) -> None:
     target = CLASS_OF_50_TARGET * args.class_size / 50
     print(f"a class of {args.class_size} (all exercises), --jobs {args.jobs}: {seconds:.1f} s "
           f"({seconds / args.class_size:.2f} s per submission; {rows} gradebook rows) "
-          f"{against(seconds, target)}")
+          f"{against(seconds, target)}  [{LAST_CPU[0]:.1f} CPU s: at least "
+          f"{LAST_CPU[0] / args.jobs:.1f} s on {args.jobs} idle cores]")
     print(f"after: {load()}")
 
 
