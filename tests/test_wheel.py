@@ -43,7 +43,8 @@ NOTEBOOKS = ("05_rrr_case_study.ipynb",)  # renders, a slider and an animation, 
 CELL_TIMEOUT = 120  # seconds per notebook cell
 COMMAND_TIMEOUT = 300  # seconds per command
 #: The report's last line, in English ("Total: 10/10") or Korean, the default ("총점: 10/10").
-TOTAL = re.compile(r"^(?:Total|총점): (\d+)/(\d+)", re.MULTILINE)
+#: The report's total line, or the one-line report of a notebook with nothing written yet.
+TOTAL = re.compile(r"(?:^(?:Total|총점): |(?:score|점수) )(\d+)/(\d+)", re.MULTILINE)
 
 
 def _run(cmd, cwd, env, timeout=COMMAND_TIMEOUT) -> subprocess.CompletedProcess:
