@@ -628,3 +628,50 @@ def test_a_predicate_worse_than_chance_adds_nothing_to_other_cases():
     cases.classify(False, want=True, func="p")
     cases.classify(False, want=False, func="p")
     assert cases.credit() == 1 and isinstance(cases.credit(), F)
+
+
+def test_the_feedback_counts_one_uncredited_pass_and_a_bare_failure():
+    """One lone pass is said in the singular; a failure recorded with nothing to show is
+    announced with nothing under it; a predicate answered right everywhere is not mentioned."""
+    cases = Cases()
+    cases.check(True, func="f", key=[1.0])
+    cases.check(False)
+    for ok, want in [(True, True), (True, False)]:
+        cases.classify(ok, want=want, func="p")
+    assert cases.feedback().splitlines() == [
+        "3 of 4 cases passed. The first that failed (case 2):",
+        "1 passed case of f() earns nothing: f() got no case with another answer right, so "
+        "this case would pass with a function that returns a constant (a right answer counts "
+        "where the function also tells inputs with other answers apart)."]
+
+
+def test_a_predicate_that_answers_one_class_shows_j_as_0():
+    """TPR + TNR − 1 = 2/2 + 0/1 − 1 = 0 (a whole number prints as one)."""
+    cases = Cases()
+    for want in (True, True, False):
+        cases.classify(True if want else False, want=want, func="p")
+    assert "= 2/2 + 0/1 − 1 = 0 of its cases" in cases.feedback()
+    only_true = Cases()
+    only_true.classify(True, want=True, func="q")
+    with pytest.raises(ValueError, match="got only want=True"):
+        only_true.credit()
+
+
+def test_a_failing_predicate_case_shows_what_it_was_given():
+    cases = Cases()
+    cases.classify(False, want=True, func="p", input="the input", expected=True, got=False,
+                   mistake="the mistake", note="the note")
+    cases.classify(True, want=False, func="p")
+    text = cases.feedback()
+    for shown in ("Input: ", "the input", "Expected: ", "Received: ", "Likely mistake: the "
+                  "mistake", "the note"):
+        assert shown in text, shown
+
+
+def test_require_fails_with_its_message_only():
+    """Oracle: the docstring (``require`` fails the whole check with ``message``): the
+    failure carries no traceback of the check, only the message."""
+    cases = Cases()
+    with pytest.raises(pytest.fail.Exception) as info:
+        cases.require(False, "the frames are needed")
+    assert info.value.pytrace is False and str(info.value) == "the frames are needed"

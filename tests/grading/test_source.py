@@ -649,3 +649,42 @@ def test_the_recorded_exercise_numbers_are_bounded(tmp_path, value, exercises):
 def test_a_record_without_the_exercise_key_records_nothing(tmp_path):
     sub = load_submission(_with_metadata(tmp_path, {"kinematics_lab": {"exercises": 1}}))
     assert sub.exercises is None and "records no exercise number" in sub.exercises_note
+
+
+@pytest.mark.parametrize("first, why", [
+    ("%%bash", "a cell magic; cell skipped"),
+    ("%%", "a cell magic; cell skipped"),            # a cell magic with no name
+    ("  %%bash", "a cell magic; cell skipped"),      # indented
+    ("%% time", "a cell magic; its body is kept"),   # the name after a space
+])
+def test_a_cell_magic_is_named_by_its_first_line(tmp_path, first, why):
+    """Oracle: the module doc (a cell magic drops its cell, except the Python ones such as
+    %%time, whose body is kept); the other cells are graded either way."""
+    sub = load_submission(_notebook(tmp_path, [first + "\nX = 1", "import numpy as np\n" + ROT_X]))
+    assert sub.dropped == (f"cell 1, line 1: {first.strip()} ({why})",)
+    assert sub.functions == ("rot_x",)
+    assert ("X" in _run(sub)) is why.endswith("kept")
+
+
+def test_a_py_that_starts_with_a_cell_magic_is_skipped_whole(tmp_path):
+    sub = load_submission(_py(tmp_path, "%%bash\necho hello\n" + ROT_X))
+    assert sub.dropped == ("line 1: %%bash (a cell magic; file skipped)",)
+    assert sub.functions == () and sub.source == ""
+
+
+def test_the_body_of_a_python_cell_magic_is_parsed_as_written(tmp_path):
+    """The body after %%time is the cell's code from its second line on: a first body line
+    that starts with a bracket is an expression statement of its own (dropped as such)."""
+    sub = load_submission(_notebook(tmp_path, ["%%time\n(1, 2)\nY = 3"]))
+    assert sub.dropped == ("cell 1, line 1: %%time (a cell magic; its body is kept)",
+                           f"cell 1, line 2: (1, 2) {STATEMENT}")
+    assert _run(sub)["Y"] == 3
+
+
+def test_a_list_of_one_exercise_and_the_note_names_the_key(tmp_path):
+    """Oracle: the module doc (a number or a list of numbers): [5] records exercise 5; a
+    record that is no number says which metadata key it read."""
+    sub = load_submission(_with_metadata(tmp_path, {"kinematics_lab": {"exercise": [5]}}))
+    assert sub.exercises == (5,) and sub.exercises_note is None
+    sub = load_submission(_with_metadata(tmp_path, {"kinematics_lab": {"exercise": "five"}}))
+    assert '"kinematics_lab"' in sub.exercises_note
