@@ -146,7 +146,7 @@ class _Progress:
 
             self.bar = tqdm(total=total, file=self.stream, dynamic_ncols=True, leave=True,
                             mininterval=0, bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} "
-                            "[{elapsed}<{remaining}] {postfix}")
+                            "[{elapsed}<{remaining}]{postfix}")
 
     def done(self, row: ClassRow, seconds: float) -> None:
         from lab.grading.report import format_points
