@@ -253,9 +253,11 @@ def _grade_pending(pending: Sequence, writer: _Writer, progress: _Progress, jobs
                    lang: str, options: dict) -> None:
     """Grade the entries ``pending``, ``jobs`` at a time, handing each to ``writer`` as it
     finishes. Ctrl-C: :class:`Interrupted`."""
+    from lab.grading import grader
     from lab.grading.grader import ChecksError, GradeResult, _failure, grade
 
-    halt = threading.Event()
+    halt = grader.STOPPED  # also keeps a thread that is between two steps from a new check run
+    halt.clear()
 
     def one(entry):
         if halt.is_set():
@@ -291,6 +293,8 @@ def _grade_pending(pending: Sequence, writer: _Writer, progress: _Progress, jobs
         halt.set()
         pool.shutdown(wait=False, cancel_futures=True)
         _kill_running(list(futures))
+        if all(f.done() for f in futures):  # else the stragglers still start nothing
+            halt.clear()
         raise
     pool.shutdown()
 

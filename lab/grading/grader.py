@@ -56,6 +56,7 @@ import stat
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Iterable, Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor
@@ -706,6 +707,8 @@ def _pytest_env(lang: str | None = None) -> dict[str, str]:
 #: The check runs in progress (their pytest processes, each its own process group): a class
 #: run stopped by Ctrl-C kills them (lab.grading.classrun).
 RUNNING: set[subprocess.Popen] = set()
+#: Set while a stopped class run winds down: no check run starts any more.
+STOPPED = threading.Event()
 
 
 def _run(cmd: list[str], cwd: Path, env: dict, timeout: float) -> tuple[int, str, str | None]:
@@ -714,6 +717,8 @@ def _run(cmd: list[str], cwd: Path, env: dict, timeout: float) -> tuple[int, str
     On timeout pytest first gets SIGINT, so that it tears its fixtures down (the student's
     process with them) and writes what it has, then, after :data:`GRACE` s, SIGKILL.
     Returns (exit code, stdout + stderr, error or None)."""
+    if STOPPED.is_set():
+        raise GraderError("the class run was stopped (Ctrl-C)")
     with _doing("start the check run", cmd[0]):
         proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,

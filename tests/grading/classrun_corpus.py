@@ -70,9 +70,21 @@ class GradedClass:
     progress: str = ""
 
 
+#: The graded class, once per session: each test module that imports the fixture holds a
+#: fixture of its own, and all of them return this one run.
+_GRADED: list[GradedClass] = []
+
+
 @pytest.fixture(scope="session")
 def mixed_class(tmp_path_factory) -> GradedClass:
-    """:data:`STUDENTS` graded on exercise 1 (in Korean, 2 jobs), every output written."""
+    """:data:`STUDENTS` graded on exercise 1 (in Korean, 2 jobs), every output written (once
+    per session, see :data:`_GRADED`)."""
+    if not _GRADED:
+        _GRADED.append(_grade_mixed_class(tmp_path_factory))
+    return _GRADED[0]
+
+
+def _grade_mixed_class(tmp_path_factory) -> GradedClass:
     from lab import locale
     from lab.grading.classrun import class_rows
 
