@@ -142,8 +142,10 @@ class _Progress:
         self.total, self.k = total, 0
         self.bar = None
         if total and getattr(self.stream, "isatty", lambda: False)():
-            from tqdm import tqdm
-
+            try:
+                from tqdm import tqdm
+            except ImportError:  # a dependency, but a lab installed without it still runs
+                return
             self.bar = tqdm(total=total, file=self.stream, dynamic_ncols=True, leave=True,
                             mininterval=0, bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} "
                             "[{elapsed}<{remaining}]{postfix}")
