@@ -123,7 +123,7 @@ def test_a_robot_whose_first_joint_is_along_world_x():
 
 
 @pytest.mark.parametrize("axis", ["1 0 0", "0 1 0", "0.6 0.8 0", "0.9 0 0.435889894354",
-                                  "-1 0 0"])
+                                  "-1 0 0", "1 1 0", "1 0 1", "0 1 1", "0 0 -1", "1 1 1"])
 def test_any_direction_of_joint_1_is_accepted(axis):
     """Oracle: a one-joint model (its row 1 is free: B_0 is any frame fixed to the base), for
     joint 1 along many directions, including those where a helper perpendicular to the axis
@@ -201,10 +201,61 @@ BRANCHED = """
 """
 
 
-def test_a_branched_model_is_refused():
-    """Oracle: a DH table describes one serial chain; joints 2 and 3 sit on two branches."""
-    with pytest.raises(ValueError, match="not one serial chain"):
-        check_table(BRANCHED, [(0.0, 0.0, 0.0, 0.0)] * 3)
+#: A static body first, then a two-joint arm, then a third joint on a body of its own beside
+#: them (a second branch from the world).
+BESIDE = """
+<mujoco model="beside">
+  <worldbody>
+    <body name="table"><geom type="box" size="0.2 0.2 0.01"/></body>
+    <body name="l1" pos="0 0 0.1">
+      <joint name="j1" type="hinge" axis="0 0 1"/>
+      <geom type="sphere" size="0.05"/>
+      <body name="l2" pos="0.2 0 0">
+        <joint name="j2" type="hinge" axis="0 0 1"/>
+        <geom type="sphere" size="0.05"/>
+      </body>
+    </body>
+    <body name="other" pos="1 0 0">
+      <joint name="j3" type="hinge" axis="0 0 1"/>
+      <geom type="sphere" size="0.05"/>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("xml", [BRANCHED, BESIDE], ids=["two-branches", "beside-the-arm"])
+def test_a_branched_model_is_refused(xml):
+    """Oracle: a DH table describes one serial chain; the third joint is on another branch
+    (of the arm, or of the world)."""
+    with pytest.raises(ValueError) as info:
+        check_table(xml, [(0.0, 0.0, 0.0, 0.0)] * 3)
+    assert str(info.value) == "the model's joints are not one serial chain"
+
+
+def test_a_ball_joint_is_refused():
+    """Oracle: a DH table has revolute and prismatic joints only (MuJoCo's hinge and slide)."""
+    xml = ('<mujoco><worldbody><body><joint name="j1" type="hinge"/><geom size="0.05"/>'
+           '<body pos="0.2 0 0"><joint name="b" type="ball"/><geom size="0.05"/></body>'
+           '</body></worldbody></mujoco>')
+    with pytest.raises(ValueError) as info:
+        check_table(xml, [(0.0, 0.0, 0.0, 0.0)] * 2)
+    assert str(info.value) == ("joint 1 of the model is neither a hinge nor a slide: a DH table "
+                               "has revolute and prismatic joints only")
+
+
+def test_a_bad_entry_is_named_by_its_row_and_entry():
+    """Oracle: the catalog's messages, 1-based row and entry, the value as written."""
+    rows = [list(r) for r in X_AXIS_TABLE]
+    rows[1][2] = math.nan
+    with pytest.raises(ValueError) as info:
+        check_table(X_AXIS_ROBOT, rows)
+    assert str(info.value) == say("assignment.rows.not_finite", row=2, entry=3, value="nan")
+    rows[1] = 5
+    with pytest.raises(ValueError) as info:
+        check_table(X_AXIS_ROBOT, rows)
+    assert str(info.value) == say("assignment.rows.row_not_sequence", row=2, value="5")
 
 
 @pytest.mark.parametrize("shape", [(4, 3), (3,), (4,), (2, 2, 4), (1, 5)])
