@@ -125,14 +125,25 @@ def test_a_robot_whose_first_joint_is_along_world_x():
 @pytest.mark.parametrize("axis", ["1 0 0", "0 1 0", "0.6 0.8 0", "0.9 0 0.435889894354",
                                   "-1 0 0", "1 1 0", "1 0 1", "0 1 1", "0 0 -1", "1 1 1"])
 def test_any_direction_of_joint_1_is_accepted(axis):
-    """Oracle: a one-joint model (its row 1 is free: B_0 is any frame fixed to the base), for
-    joint 1 along many directions, including those where a helper perpendicular to the axis
-    could degenerate (along x, |x| = 0.9): the table (0, 0, 0, 0) is right."""
-    xml = (f'<mujoco><worldbody><body pos="0.1 0.2 0.3"><joint type="hinge" axis="{axis}"/>'
+    """Oracle: MuJoCo's axes and the lab's extracted table (:func:`lab.extract.chain_from_model`),
+    for joint 1 along many directions, including those where a helper perpendicular to the axis
+    could degenerate (along x, along |x| = 0.9, along the diagonals): a one-joint model's table
+    (0, 0, 0, 0) and a two-joint model's extracted table are right; the second with a_1 changed
+    by 0.01 is not."""
+    one = (f'<mujoco><worldbody><body pos="0.1 0.2 0.3"><joint type="hinge" axis="{axis}"/>'
            f'<geom type="sphere" size="0.05"/></body></worldbody></mujoco>')
-    verdict = check_table(xml, [(0.0, 0.0, 0.0, 0.0)])
+    verdict = check_table(one, [(0.0, 0.0, 0.0, 0.0)])
     assert verdict.ok, verdict
     assert verdict.errors[0]["direction"] <= 1e-9 and verdict.errors[0]["position"] <= 1e-9
+    second = "1 0 0" if axis == "0 0 -1" else "0 0 1"
+    two = (f'<mujoco><worldbody><body pos="0.1 0.2 0.3"><joint type="hinge" axis="{axis}"/>'
+           f'<geom type="sphere" size="0.05"/><body pos="0.3 -0.2 0.25">'
+           f'<joint type="hinge" axis="{second}"/><geom type="sphere" size="0.05"/>'
+           f'<site name="tip" pos="0.1 0.1 0"/></body></body></worldbody></mujoco>')
+    table = np.array([(r.alpha, r.a, r.d, r.theta) for r in chain_from_model(two).rows])
+    assert check_table(two, table).ok
+    table[1, 1] += 0.01
+    assert check_table(two, table).frame == 2
 
 
 #: Frames 1 and 2 not parallel (α_1 = π/2), so d_2 is fixed by the common normal of z_2 and z_3.
