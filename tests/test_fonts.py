@@ -37,7 +37,11 @@ def test_use_korean_font_draws_hangul_greek_math_and_minus_without_a_missing_gly
 
     saved = {k: matplotlib.rcParams[k] for k in ("font.family", "figure.hooks")}
     try:
+        # matplotlib's default alone: no Korean family and no hook (a figure made earlier in
+        # this process may have installed both)
         matplotlib.rcParams["font.family"] = ["DejaVu Sans"]
+        matplotlib.rcParams["figure.hooks"] = [h for h in saved["figure.hooks"]
+                                               if h != fonts.FIGURE_HOOK]
         without = draw_messages(_mixed_figure())
         assert missing_glyphs(without), without
         path = fonts.use_korean_font()

@@ -1,7 +1,8 @@
 """Whether a submission holds any attempt at its assignment: the gradebook's ``not attempted``.
 
 A submission is *not attempted* when it scored nothing and none of the functions its exercises'
-checks call (:func:`lab.grading.grader.exercise_functions`) is defined with a body of its own:
+checks call (:func:`lab.grading.grader.exercise_functions`, of the checks the run used: an
+instructor's own checks folder or hidden checks included) is defined with a body of its own:
 each is absent, or its body is only a docstring, ``pass``, ``...`` or ``raise
 NotImplementedError(…)`` (the released starter's stub). An empty notebook, the untouched
 release and a file of unrelated code are not attempted; a wrong answer is an attempt.
@@ -47,11 +48,12 @@ def not_attempted(result) -> bool:
         return False
     if getattr(result, "broken", ()):  # cells that do not parse: the student wrote something
         return False
-    from lab.grading.grader import CHECKS_DIR, exercise_functions
+    names = getattr(result, "functions", None)
+    if names is None:  # a result made without the run's checks: the lab's own checks
+        from lab.grading.grader import CHECKS_DIR, exercise_functions
 
-    table = exercise_functions(CHECKS_DIR)
-    graded = {c.exercise for c in result.checks}
-    names = {f for n in graded for f in table.get(n, ())}
+        table = exercise_functions(CHECKS_DIR)
+        names = {f for n in {c.exercise for c in result.checks} for f in table.get(n, ())}
     if not names:
         return False
     return not attempted_functions(getattr(result, "source", ""), names)

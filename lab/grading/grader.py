@@ -184,6 +184,10 @@ class GradeResult:
     #: the key ``similarity_key``; None when none was made. It flags; it never changes a score.
     similarity: object | None = None
     similarity_key: str = ""
+    #: The functions the graded checks call, from the checks this run used (its checks folder
+    #: and hidden folder, :func:`exercise_functions`), for :func:`lab.grading.attempt
+    #: .not_attempted`; None when not known (a result made elsewhere).
+    functions: frozenset[str] | None = None
 
     @property
     def score(self) -> float:
@@ -657,7 +661,9 @@ def _grade(submission_path, exercises, include_hidden, hidden_dir, limits, *, ch
                        execution_time=time.monotonic() - start, error=error,
                        exercises=tuple(exercises) if exercises else None, selection=selection,
                        broken=broken, excluded=excluded, lang=lang, flag=flag,
-                       source=getattr(submission, "source", ""))
+                       source=getattr(submission, "source", ""),
+                       functions=frozenset().union(*(table.get(c.exercise, ())
+                                                     for c in results)))
 
 
 @contextmanager

@@ -134,10 +134,11 @@ def _strip_docstring(body: list[ast.stmt]) -> list[ast.stmt]:
     return body or [ast.Pass()]
 
 
-@cache
 def graded_names(exercises: tuple[int, ...]) -> frozenset[str]:
-    """The names the assignment dictates, its graded functions' (read off the checks): the
-    same in every submission, so they are kept as they are, not replaced by ``V``."""
+    """The names the assignment dictates, its graded functions' (read off the checks in
+    :data:`lab.grading.grader.CHECKS_DIR` now; :func:`~lab.grading.grader.exercise_functions`
+    keeps its result while those files stay the same): the same in every submission, so they
+    are kept as they are, not replaced by ``V``."""
     from lab.grading.grader import CHECKS_DIR, exercise_functions
 
     table = exercise_functions(CHECKS_DIR)
@@ -496,11 +497,12 @@ def _documents(sources, exercises, starter) -> _Documents:
         raise ValueError(f"starter must be a mapping of exercise number to source; got "
                          f"{type(starter).__name__}")
     starter_sources = tuple(text for n, text in sorted(starter.items()) if n in exercises)
-    key = (tuple(sorted(sources.items())), exercises, starter_sources,
+    keep = graded_names(exercises)
+    key = (tuple(sorted(sources.items())), exercises, starter_sources, keep,
            NOISE, GUARANTEE, MIN_TOKENS, COMMON_MIN)
     if key not in _LAST:
         _LAST.clear()
-        _LAST[key] = _Documents(sources, starter_sources, graded_names(exercises))
+        _LAST[key] = _Documents(sources, starter_sources, keep)
     return _LAST[key]
 
 

@@ -507,8 +507,10 @@ def test_escape_codes_reach_neither_the_terminal_nor_results_json(checks, tmp_pa
     """Oracle: the bytes. A dropped statement holding ESC[8m (which hides what follows on a
     terminal), BEL and a C1 CSI, and an exception text with ESC[2J and CR, reach the report and
     results.json escaped, visible as text: no control character remains."""
-    sub = write(tmp_path / "esc.py", GOOD.replace("return np.array([2.0 * x])",
-                                                  'raise ValueError("\\x1b[2J\\rwiped")') + '''
+    # an attempt at exercise 1 (rot_x), so the full report is written, not the one line of a
+    # file that holds no attempt
+    sub = write(tmp_path / "esc.py", GOOD.replace("def double(x):", "def rot_x(x):").replace(
+        "return np.array([2.0 * x])", 'raise ValueError("\\x1b[2J\\rwiped")') + '''
 print("\x1b[8mhidden total\x1b[0m\x07\x9b")
 ''')
     out = tmp_path / "results.json"
@@ -578,3 +580,21 @@ def test_a_flood_of_dropped_statements_is_listed_briefly(tmp_path):
         lines = text.splitlines()
         assert sum(line.startswith("  line ") for line in lines) == report.MAX_DROPPED_SHOWN
         assert more in lines
+
+
+# ---------------------------------------------------------------------------- not attempted
+
+
+def test_not_attempted_follows_the_checks_the_run_used(checks, tmp_path):
+    """Oracle: the attempt rule (lab.grading.attempt) read against the checks folder that
+    graded the file, here an instructor's own (its one graded function is ``double``): a stub
+    of ``double`` is no attempt, a wrong ``double`` is one, whatever the lab's own exercise 1
+    calls its functions."""
+    from lab.grading.attempt import not_attempted
+
+    stub = write(tmp_path / "stub.py", "def double(x):\n    raise NotImplementedError\n")
+    wrong = write(tmp_path / "wrong.py", ZEROS)
+    graded = {p.name: grade(p, exercises=[1], checks_dir=checks) for p in (stub, wrong)}
+    assert graded["stub.py"].functions == graded["wrong.py"].functions == {"double"}
+    assert all(r.score == 0 for r in graded.values()), graded
+    assert not_attempted(graded["stub.py"]) and not not_attempted(graded["wrong.py"])

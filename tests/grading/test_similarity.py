@@ -322,3 +322,18 @@ def test_the_report_speaks_english_when_asked_and_says_when_nothing_is_flagged(t
     text = report.read_text(encoding="utf-8")
     assert all(line in text for line in expected)
     assert "<mark>" not in text
+
+
+def test_the_kept_names_follow_the_checks_in_use(tmp_path, monkeypatch):
+    """Oracle: the graded names are what the checks in use call (lab.grading.grader
+    .exercise_functions of CHECKS_DIR at the time), so a process that graded with other checks
+    before (an instructor's own folder, a test's) keeps the lab's names afterwards."""
+    from lab.grading import grader
+
+    (tmp_path / "test_ex1_fake.py").write_text(
+        "import pytest\n\n@pytest.mark.points(1)\ndef test_double(student):\n"
+        "    student.call('double', 1.0)\n", encoding="utf-8")
+    with monkeypatch.context() as mp:
+        mp.setattr(grader, "CHECKS_DIR", tmp_path)
+        assert similarity.graded_names((1,)) == {"double"}
+    assert similarity.graded_names((1,)) == FUNCTIONS[1] and "rot_x" in FUNCTIONS[1]
