@@ -50,7 +50,7 @@ def run(args: list[str]) -> float:
 
 def worker_start(layers: str | None, repeat: int = 15) -> float:
     """Median seconds to start a sandboxed worker with ``layers`` and make one call."""
-    from lab.grading.sandbox import LAYERS_ENV, StudentProcess
+    from lab.grading.isolation.sandbox import LAYERS_ENV, StudentProcess
     from lab.grading.source import load_submission
 
     submission = load_submission(SOLUTION)

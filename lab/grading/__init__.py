@@ -13,7 +13,7 @@ meets them:
   unprivileged uid, namespaces); only plain numbers cross back; before official grading a
   sandboxed probe proves that no canary (the lab, the checks, hidden checks, notebooks,
   classmates, the grader's /proc) and no channel (signals, sockets, the network, fork) is
-  open, or grading refuses (``lab.grading.sandbox`` and ``lab.grading.probe`` are aliases);
+  open, or grading refuses (all of it in :mod:`lab.grading.isolation`);
 - :mod:`lab.grading.plugin` and ``lab/grading/checks/``: the checks are pytest tests with points,
   run in the trusted process, which computes every expected value from MuJoCo or mathematics;
 - :mod:`lab.grading.diagnose`: a failed case is matched against the common mistakes

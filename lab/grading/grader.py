@@ -5,7 +5,8 @@ grader drops, and to refuse a file it cannot read), then runs pytest on the chec
 (``lab/grading/checks`` and, optionally, a folder of hidden instructor checks) in a **separate
 process** with :mod:`lab.grading.plugin` loaded, and reads the per-check results that process
 writes as JSON. The student's code runs in a third process, started by the plugin (see
-:mod:`lab.grading.sandbox`), so neither the student's code nor a crashing check can take this
+:mod:`lab.grading.isolation.sandbox`), so neither the student's code nor a crashing check can take
+this
 process down: if the check run dies, times out or leaves no results, every check scores 0 and
 :attr:`GradeResult.error` says why.
 
@@ -71,7 +72,7 @@ from lab.locale import say
 #: The exercise checks that ship with the lab.
 CHECKS_DIR = Path(__file__).resolve().parent / "checks"
 #: The whole check run's wall-clock limit (s); each call into the student's code has its own,
-#: much shorter, limit (:class:`lab.grading.sandbox.Limits`).
+#: much shorter, limit (:class:`lab.grading.isolation.sandbox.Limits`).
 DEFAULT_TIMEOUT = 480.0
 #: Seconds the check run has to stop after an interrupt, before it is killed.
 GRACE = 10.0
@@ -93,7 +94,7 @@ class ChecksError(ValueError):
 
 class IsolationError(ValueError):
     """Official grading refused: the sandbox's probe could reach a canary on this machine (the
-    message, :meth:`lab.grading.probe.ProbeResult.refusal`, names what and which layer is
+    message, :meth:`lab.grading.isolation.probe.ProbeResult.refusal`, names what and which layer is
     missing)."""
 
 
@@ -163,7 +164,8 @@ class GradeResult:
     exercises: tuple[int, ...] | None = None
     selection: str = ""
     broken: tuple = ()
-    #: The sandbox probe's result for this run (:class:`lab.grading.probe.ProbeResult`), when
+    #: The sandbox probe's result for this run (:class:`lab.grading.isolation.probe.ProbeResult`),
+    #: when
     #: one was made (``python -m lab grade`` always makes one); the report states it.
     isolation: object | None = None
     #: The imports left out because the grading has no such module (``import lab``, see
@@ -570,7 +572,7 @@ def grade(submission_path, exercises: Iterable[int] | None = None, include_hidde
     :attr:`GradeResult.selection` says which). ``include_hidden=False`` leaves out the
     hidden checks (those of ``hidden_dir`` and those marked ``hidden``). ``hidden_dir``: a
     folder of instructor check files, collected too. ``limits``: the student process's
-    :class:`~lab.grading.sandbox.Limits` (default: the sandbox's defaults). ``checks_dir``
+    :class:`~lab.grading.isolation.sandbox.Limits` (default: the sandbox's defaults). ``checks_dir``
     replaces ``lab/grading/checks`` (for testing the grader). ``timeout`` bounds the whole run.
     ``lang``: the feedback's language (default: :func:`lab.locale.current`, Korean unless
     ``$LAB_LANG`` or :func:`lab.locale.use` says otherwise).
@@ -823,7 +825,7 @@ def grade_class(paths: Sequence[Path] | str | os.PathLike, jobs: int = 1,
 
 def verify_isolation(official: bool, siblings: Sequence[Path] = (), *, hidden_dir=None,
                      include_hidden: bool = True, checks_dir=None, limits=None, **_):
-    """Run the sandbox probe (:mod:`lab.grading.probe`) for a grading run; its result.
+    """Run the sandbox probe (:mod:`lab.grading.isolation.probe`) for a grading run; its result.
 
     ``official`` (``--json``, a class, ``--hidden-dir``, Gradescope): raise
     :class:`IsolationError` when the probe reached a canary or could not run. Otherwise the

@@ -34,7 +34,8 @@ The image that ``setup.sh`` leaves
   one else. It is the only thing beyond the standard library on the student's ``sys.path``.
 - ``/autograder/source/`` (the lab, its checks, ``hidden/``, the scripts) and
   ``/autograder/venv/`` (the interpreter's site-packages, the lab's editable install): root
-  only (:func:`lab.grading.permissions.lock_away`: group and others lose every permission).
+  only (:func:`lab.grading.isolation.permissions.lock_away`: group and others lose every
+  permission).
   The venv's ``python3`` is a symbolic link to the system's interpreter, which stays
   executable; its standard library (``/usr/lib/python3.X``) stays world-readable.
 
@@ -61,7 +62,7 @@ capabilities, i.e. without ``CAP_SYS_ADMIN``. There:
 
 How it is verified, not assumed: before official grading (``--json``, as ``run_autograder``
 calls it) the grader starts one worker exactly like a student's and lets it try to read
-canaries (:mod:`lab.grading.probe`: a file of the lab, a check, every hidden check, the
+canaries (:mod:`lab.grading.isolation.probe`: a file of the lab, a check, every hidden check, the
 grader's site-packages and ``/proc`` entries and environment). If one is reached, the grader
 refuses (exit 3, naming what leaked and the missing layer) and ``run_autograder`` gives score 0
 with that message as the output. In particular, on a host without Landlock the grader's
@@ -487,9 +488,11 @@ def prepare(root, source=None, probe: bool = True
     """What ``setup.sh`` does once the lab is installed, in the autograder's ``root``:
 
     1. :func:`build_runtime` in ``root/student-runtime``;
-    2. :func:`lab.grading.permissions.lock_away` of ``source`` (default ``root/source``: the
+    2. :func:`lab.grading.isolation.permissions.lock_away` of ``source`` (default ``root/source``:
+    the
        lab, its checks, the hidden checks) and of ``root/venv`` (a symbolic link is left alone);
-    3. with ``probe``, :func:`lab.grading.probe.run_probe` as ``run_autograder`` will run it
+    3. with ``probe``, :func:`lab.grading.isolation.probe.run_probe` as ``run_autograder`` will run
+    it
        (``LAB_STUDENT_RUNTIME`` set, the bundle's hidden checks as canaries).
 
     Returns (the runtime, the paths locked, the probe's :class:`ProbeResult` or None).

@@ -17,7 +17,7 @@ A check is a pytest test in ``lab/grading/checks/test_ex<N>_*.py`` (or in an ins
 Options: ``--submission PATH`` (the file to grade), ``--lab-results PATH`` (the raw results as
 JSON), ``--exercise N`` (repeatable), ``--hidden-dir DIR`` (more check files, hidden by
 default), ``--no-hidden`` (leave the hidden checks out), ``--lab-limits JSON`` (the fields of
-:class:`lab.grading.sandbox.Limits`).
+:class:`lab.grading.isolation.sandbox.Limits`).
 
 Markers: ``points(p)`` (required on every check: its maximum score), ``exercise(n)`` (or the
 ``test_ex<N>_`` file name), ``hidden`` (Gradescope visibility "after_published"; the terminal
@@ -51,7 +51,8 @@ earns a credit between 0 and 1 by one of three rules, so that a function that ig
   errors cost in proportion to their class. Both classes must be present.
 
 A check scores 0 when it could not run (its setup failed, a
-:class:`~lab.grading.sandbox.StudentError` escaped, ``cases.require`` failed, the check raised
+:class:`~lab.grading.isolation.sandbox.StudentError` escaped, ``cases.require`` failed, the check
+raised
 anything but an assertion) or when it failed with no case recorded; full points when it passed,
 with or without cases. A check with a failing or an uncredited case fails.
 
@@ -145,7 +146,7 @@ def pytest_addoption(parser: pytest.Parser) -> None:
                     help="leave out the hidden checks")
     group.addoption("--lab-limits", metavar="JSON",
                     help="the student process's limits, as a JSON object of "
-                    "lab.grading.sandbox.Limits fields")
+                    "lab.grading.isolation.sandbox.Limits fields")
 
 
 def pytest_configure(config: pytest.Config) -> None:
@@ -546,7 +547,7 @@ class _Workers:
         path = self.config.getoption("submission")
         if not path:
             pytest.fail("no submission to grade: give --submission PATH", pytrace=False)
-        from lab.grading.sandbox import Limits, StudentProcess
+        from lab.grading.isolation.sandbox import Limits, StudentProcess
         from lab.grading.source import load_submission
 
         raw = self.config.getoption("lab_limits")
@@ -593,13 +594,14 @@ def student(request: pytest.FixtureRequest, _lab_workers: _Workers):
 
 def _is_student_error(exc: BaseException) -> bool:
     try:
-        from lab.grading.sandbox import StudentError
+        from lab.grading.isolation.sandbox import StudentError
     except ImportError:  # pragma: no cover - the sandbox is part of the lab
         return type(exc).__name__ == "StudentError"
     return isinstance(exc, StudentError)
 
 
-# The sandbox's messages about the student's code (lab.grading.sandbox, lab.grading.worker), in
+# The sandbox's messages about the student's code (lab.grading.isolation.sandbox,
+# lab.grading.isolation.worker), in
 # English there: each pattern's fields go into a message of lab.locale; "inner" is translated
 # again (the error an import met). A message no pattern knows is shown as it is.
 _SANDBOX = [(re.compile(pattern, re.DOTALL), key) for pattern, key in (

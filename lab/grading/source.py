@@ -44,7 +44,7 @@ renders them in the language in use (``dropped``, ``excluded``, a :class:`Broken
 
 This is hygiene and feedback, **not a security boundary**: decorators, default argument values
 and class bodies still run when the kept code is imported. Untrusted code is only ever run by
-:mod:`lab.grading.sandbox`, in an isolated worker process.
+:mod:`lab.grading.isolation.sandbox`, in an isolated worker process.
 
 It runs in the trusted process, on any file, so everything it does is bounded: the file is
 opened without following a symbolic link and read up to :data:`MAX_BYTES`, the code cells may
@@ -98,7 +98,8 @@ MAX_RECORDED = 32
 #: The most function names guessed from one cell that does not parse.
 MAX_GUESSED = 50
 #: The top-level modules beyond the standard library that the student's process can import
-#: (the student runtime: :mod:`lab.grading.sandbox`); an import of any other module is left out.
+#: (the student runtime: :mod:`lab.grading.isolation.sandbox`); an import of any other module is
+#: left out.
 RUNTIME_MODULES = frozenset({"numpy"})
 
 # Cell magics whose body is Python that IPython runs in the user namespace: the body is kept.

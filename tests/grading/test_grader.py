@@ -20,8 +20,8 @@ import pytest
 from lab.__main__ import main
 from lab.grading import grader, report
 from lab.grading.grader import CheckResult, ChecksError, GradeResult, grade
+from lab.grading.isolation.sandbox import Limits
 from lab.grading.report import validate_gradescope
-from lab.grading.sandbox import Limits
 
 pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
 

@@ -23,7 +23,7 @@ import pytest
 from lab.__main__ import main
 from lab.grading.grader import CHECKS_DIR, EXIT_REFUSED, exercise_functions, grade
 from lab.grading.gradescope import REFUSAL, RUNTIME_TREES, build, build_runtime
-from lab.grading.probe import ProbeResult
+from lab.grading.isolation.probe import ProbeResult
 from lab.grading.report import validate_gradescope
 from lab.locale import ENV
 

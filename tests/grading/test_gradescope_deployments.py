@@ -43,9 +43,9 @@ import numpy as np
 import pytest
 from test_gradescope import solved_by, unzip  # this folder is on sys.path (rootdir-less import)
 
-from lab.grading import landlock
 from lab.grading.grader import grade
 from lab.grading.gradescope import REFUSAL, RUNTIME_DIR, RUNTIME_TREES, build
+from lab.grading.isolation import landlock
 from lab.grading.report import validate_gradescope
 
 pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback

@@ -428,7 +428,7 @@ def test_a_gradebook_that_cannot_be_written_is_named(checks, tmp_path, monkeypat
 
 
 @pytest.mark.parametrize("where, operation", [
-    ("lab.grading.probe.run_probe", "could not run the sandbox's isolation probe"),
+    ("lab.grading.isolation.probe.run_probe", "could not run the sandbox's isolation probe"),
     ("lab.grading.grader.grade_and_write", "could not finish grading"),
 ])
 def test_an_os_error_anywhere_names_its_operation_and_path(tmp_path, monkeypatch, capsys,

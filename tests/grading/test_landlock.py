@@ -1,4 +1,4 @@
-"""Tests for lab.grading.landlock: the kernel enforces the allow-list it was given.
+"""Tests for lab.grading.isolation.landlock: the kernel enforces the allow-list it was given.
 
 Oracle: the kernel itself. Each test restricts a fresh interpreter (a subprocess, because a
 restriction cannot be undone) and reports what the kernel then allowed: reads inside the

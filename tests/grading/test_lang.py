@@ -278,7 +278,8 @@ def test_every_sandbox_message_is_put_in_the_language_in_use():
     """Oracle: the catalogs and the sandbox's own source. Each English message the plugin
     recognises (its English template, filled with sample fields) comes out as the Korean
     message of the same key with the same fields; the English phrase really is what
-    lab/grading/sandbox.py or worker.py says (its first literal words are in their source); an
+    lab/grading/isolation/sandbox.py or worker.py says (its first literal words are in their
+    source); an
     unknown message is shown as it is."""
     from lab.grading.plugin import _SANDBOX, _sandbox_text
 

@@ -1,4 +1,4 @@
-"""Tests for lab.grading.namespaces: the worker's own PID namespace, /proc and /tmp.
+"""Tests for lab.grading.isolation.namespaces: the worker's own PID namespace, /proc and /tmp.
 
 Oracle: the kernel's view from both sides. Inside, the worker is process 1 and its /proc lists
 only its own processes; its /tmp is an empty tmpfs of the configured size (a write past it

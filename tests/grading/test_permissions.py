@@ -1,4 +1,4 @@
-"""Tests for lab.grading.permissions: the sandbox uid, and locking secrets away from it.
+"""Tests for lab.grading.isolation.permissions: the sandbox uid, and locking secrets away from it.
 
 Oracles: the file system's own mode bits after lock_away (and the target of a symbolic link,
 which must not change), /etc/passwd and /proc for the uid choice (no passwd entry, no running

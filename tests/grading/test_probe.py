@@ -1,4 +1,4 @@
-"""Tests for lab.grading.probe: the self-check finds what a student's code could reach.
+"""Tests for lab.grading.isolation.probe: the self-check finds what a student's code could reach.
 
 Oracles: the canaries' real content (a leak is reported only when the probe read exactly what
 is on disk), and the layers' known reach: with every layer the machine offers nothing leaks;

@@ -1,4 +1,5 @@
-"""Tests for lab.grading.sandbox and the worker: results, conversions, isolation, hostile code.
+"""Tests for lab.grading.isolation.sandbox and the worker: results, conversions, isolation, hostile
+code.
 
 Oracles:
 - correct values: the lab's own A_x and A_y (lab.rotations, validated against MuJoCo in

@@ -36,7 +36,7 @@ from lab.grading.checks.answers import (
     rng,
 )
 from lab.grading.diagnose import diagnose
-from lab.grading.sandbox import StudentError
+from lab.grading.isolation.sandbox import StudentError
 from lab.locale import say
 
 pytestmark = pytest.mark.exercise(2)

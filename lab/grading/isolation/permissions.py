@@ -6,7 +6,7 @@ absent from ``/etc/passwd``, distinct per worker, so parallel workers cannot sig
 the machine: it reads only what is world-readable, so secrets that are not (the Gradescope
 bundle's ``source/`` and venv, see :func:`lock_away`) stay out of reach even without Landlock
 or namespaces. A normal user's grader has no other uid to give: there Landlock carries the
-isolation (:mod:`lab.grading.landlock`).
+isolation (:mod:`lab.grading.isolation.landlock`).
 
 The process helpers read the kernel's record in ``/proc``: a process's children
 (``/proc/<pid>/task/*/children``) and descendants, and which processes a uid or a session owns,

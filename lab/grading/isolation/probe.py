@@ -1,6 +1,7 @@
 """The isolation self-check: what could a student's code read here, right now?
 
-The sandbox is an allow-list (:mod:`lab.grading.landlock`, an unprivileged uid, namespaces),
+The sandbox is an allow-list (:mod:`lab.grading.isolation.landlock`, an unprivileged uid,
+namespaces),
 and each layer works only where the machine allows it. Rather than trust that reasoning, the
 grader checks it before grading: :func:`run_probe` starts one sandboxed worker exactly as a
 student's is started, running trusted code that tries to read, list or write *canaries*,

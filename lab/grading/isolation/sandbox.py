@@ -35,7 +35,8 @@ layers, each applied where the machine allows it and listed in :attr:`StudentPro
 - ``rlimits``, ``no_new_privs``, ``pdeathsig`` (everywhere): CPU, memory, file size, open
   files and process limits; setuid binaries gain nothing; the worker dies with the grader.
 
-The layers are an argument; :mod:`lab.grading.probe` is the proof: before official grading a
+The layers are an argument; :mod:`lab.grading.isolation.probe` is the proof: before official
+grading a
 worker started exactly like a student's tries to read canaries and every channel out (signals,
 sockets, the network, fork, descriptors left open), and the grader refuses when one is open.
 :data:`LAYERS_ENV` narrows the layers and :data:`LANDLOCK_ABI_ENV` caps Landlock's ABI (to

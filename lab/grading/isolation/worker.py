@@ -1,6 +1,7 @@
 """The sandbox worker: imports one submission and calls its functions on request.
 
-Run by :mod:`lab.grading.sandbox`, *by path*, as ``python -I -S -B worker.py`` in a scrubbed
+Run by :mod:`lab.grading.isolation.sandbox`, *by path*, as ``python -I -S -B worker.py`` in a
+scrubbed
 environment, a scratch directory and its own session. It must not import :mod:`lab` (nor could
 it: ``-S`` leaves site-packages off ``sys.path``; the trusted side passes the one directory that
 holds numpy). Everything the student's code does happens in this process and its children.

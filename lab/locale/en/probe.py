@@ -1,4 +1,4 @@
-"""lab.grading.probe: the sandbox's verdict line of a report."""
+"""lab.grading.isolation.probe: the sandbox's verdict line of a report."""
 
 MESSAGES = {
     "probe.none": "none",

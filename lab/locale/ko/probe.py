@@ -1,4 +1,4 @@
-"""lab.grading.probe: 보고서의 샌드박스 판정 한 줄."""
+"""lab.grading.isolation.probe: 보고서의 샌드박스 판정 한 줄."""
 
 MESSAGES = {
     "probe.none": "없음",
