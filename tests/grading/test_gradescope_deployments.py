@@ -42,6 +42,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from test_gradescope import solved_by, unzip  # this folder is on sys.path (rootdir-less import)
+from user_copy import EDITABLE, site_packages, world_readable_copy
 
 from lab.grading.grader import grade
 from lab.grading.gradescope import REFUSAL, RUNTIME_DIR, RUNTIME_TREES, build
@@ -218,6 +219,9 @@ def deployment(request, bundle):
         assert made.returncode == 0, made.stderr
         sites = sorted({str(Path(m.__file__).resolve().parents[1])
                         for m in (np, pytest, __import__("mujoco"))})
+        if mode.uid != os.getuid():  # another user: a readable copy, wherever this venv lives
+            world_readable_copy(site_packages(), root / "packages", ignore=EDITABLE)
+            sites = [str(root / "packages")]
         site = next((venv / "lib").glob("python3*/site-packages"))
         pth = site / "lab-bundle.pth"
         pth.write_text(f"{root / 'source' / 'source'}\n" + "".join(

@@ -39,6 +39,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
+from user_copy import EDITABLE, site_packages, world_readable_copy
 
 from lab.grading.isolation import landlock, permissions, seccomp
 from lab.grading.isolation.sandbox import _become_subreaper
@@ -68,33 +69,6 @@ exit $status
 """
 
 
-def _site_packages() -> Path:
-    import numpy
-
-    return Path(numpy.__file__).resolve().parents[1]
-
-
-def _link_or_copy(src, dst):
-    """A hard link (instant; the file keeps its owner and mode) or, across file systems, a
-    copy."""
-    try:
-        os.link(src, dst)
-    except OSError:
-        shutil.copy2(src, dst)
-
-
-def _world_readable_copy(src: Path, dst: Path, ignore=None) -> None:
-    shutil.copytree(src, dst, copy_function=_link_or_copy, ignore=ignore, symlinks=True)
-    for root, _dirs, files in os.walk(dst):
-        os.chmod(root, 0o755)
-        for name in files:
-            path = os.path.join(root, name)
-            if not os.path.islink(path) and os.stat(path).st_mode & 0o444 != 0o444:
-                shutil.copy2(path, path + ".tmp")  # a private file: a readable copy of its own
-                os.replace(path + ".tmp", path)
-                os.chmod(path, 0o644)
-
-
 @pytest.fixture(scope="module")
 def user_python():
     """An interpreter ``nobody`` can run, with the lab and this venv's packages, built in a
@@ -122,15 +96,14 @@ def user_python():
         shutil.rmtree(site)
         import lab
 
-        editable = shutil.ignore_patterns("__editable__*", "kinematics_lab*", "lab", "lab-*")
-        _world_readable_copy(_site_packages(), site, ignore=editable)
+        world_readable_copy(site_packages(), site, ignore=EDITABLE)
         lab_dir = Path(lab.__file__).resolve().parent
-        _world_readable_copy(lab_dir, site / "lab")
+        world_readable_copy(lab_dir, site / "lab")
         import lab.models
 
         models = Path(next(iter(lab.models.__path__))).resolve()
         if models != lab_dir / "models":
-            _world_readable_copy(models, site / "lab" / "models")
+            world_readable_copy(models, site / "lab" / "models")
         for path in (folder, venv, venv / "bin", venv / "lib", site.parent):
             path.chmod(0o755)
         check = subprocess.run(
@@ -209,7 +182,7 @@ def _planted_files(*more) -> set[str]:
     import lab
 
     found = set()
-    folders = {"/", "/tmp", "/var/tmp", "/dev/shm", str(_site_packages()),
+    folders = {"/", "/tmp", "/var/tmp", "/dev/shm", str(site_packages()),
                os.path.dirname(sys.executable), str(Path(lab.__file__).parents[1]), *map(str, more)}
     for folder in folders:
         try:

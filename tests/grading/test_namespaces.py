@@ -84,12 +84,30 @@ def test_process_one_of_its_own_pid_namespace(sub, inside):
         assert others_in_tmp == 0  # only its scratch folder
 
 
-def test_the_private_tmp_is_bounded_and_invisible_outside(sub, inside):
+def _runtime_under_tmp() -> bool:
+    """Whether the student's interpreter or numpy lives under /tmp (a checkout or venv made
+    there), which the worker must then keep seeing."""
+    import numpy
+
+    paths = (os.path.realpath(sys.executable), os.path.realpath(numpy.__file__))
+    return any(p == "/tmp" or p.startswith("/tmp/") for p in paths)
+
+
+def test_the_private_tmp_is_claimed_exactly_where_it_holds_bounded_and_invisible(sub, inside):
+    """Oracle: the sandbox's record of its measures, ENOSPC and the grader's own /tmp. With
+    namespaces, /tmp is private exactly when the student's runtime does not live under it
+    (where it does, hiding /tmp would hide the interpreter: not claimed, rather than claimed
+    and silently missing); a private /tmp is bounded by its size and nothing written there
+    reaches the grader's /tmp."""
     with StudentProcess(sub, Limits(disk_bytes=8 * 1024**2, file_bytes=64 * 1024**2)) as student:
-        _require(student, "private_tmp")
-        enospc, written_mb = student.call("fill")
-        assert student.call("leave_a_file") == 1.0
-    assert enospc == 1.0 and written_mb <= 8
+        _require(student, "pid_namespace")
+        claimed = "private_tmp" in student.measures
+        assert claimed == (not _runtime_under_tmp()), student.measures
+        if claimed:
+            enospc, written_mb = student.call("fill")
+            assert student.call("leave_a_file") == 1.0
+    if claimed:
+        assert enospc == 1.0 and written_mb <= 8
     assert not os.path.exists("/tmp/scratch/lab-namespace-test-marker")
 
 
