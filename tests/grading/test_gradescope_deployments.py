@@ -39,7 +39,6 @@ import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 import pytest
 from test_gradescope import solved_by, unzip  # this folder is on sys.path (rootdir-less import)
 from user_copy import EDITABLE, site_packages, world_readable_copy
@@ -217,11 +216,16 @@ def deployment(request, bundle):
         venv = root / "venv"
         made = _as(mode, [python, "-m", "venv", "--without-pip", venv], env, timeout=120)
         assert made.returncode == 0, made.stderr
-        sites = sorted({str(Path(m.__file__).resolve().parents[1])
-                        for m in (np, pytest, __import__("mujoco"))})
-        if mode.uid != os.getuid():  # another user: a readable copy, wherever this venv lives
-            world_readable_copy(site_packages(), root / "packages", ignore=EDITABLE)
-            sites = [str(root / "packages")]
+        # the packages the bundle's venv would hold (setup.sh: pip), as a readable copy
+        # without this checkout's editable lab, so that every mode imports the bundle's lab,
+        # and another user reads it wherever this venv lives (a 0700 home folder)
+        world_readable_copy(site_packages(), root / "packages", ignore=EDITABLE)
+        sites = [str(root / "packages")]
+        # setup.sh installs the bundle's source (models/ becomes lab.models, as package-dir
+        # maps it); the .pth below puts that source on the path, so lab.models is laid beside
+        source_tree = root / "source" / "source"
+        shutil.copytree(source_tree / "models", source_tree / "lab" / "models")
+        _give(mode, source_tree / "lab" / "models")  # a real copy (the packages are links)
         site = next((venv / "lib").glob("python3*/site-packages"))
         pth = site / "lab-bundle.pth"
         pth.write_text(f"{root / 'source' / 'source'}\n" + "".join(
