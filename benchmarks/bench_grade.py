@@ -10,7 +10,8 @@
 Targets (issue 17), on a quiet 2-core machine: one exercise's self-grade <= 1.5 s, a class of 50
 <= 30 s on 2 jobs; each figure is printed beside its target, with MISSED when it is over, and
 the load average before and after (a loaded machine misses them: say so beside the numbers).
-Run with ``python benchmarks/bench_grade.py [--class-size N] [--jobs J] [--exercise N …]``.
+Run with ``python benchmarks/bench_grade.py [--class-size N] [--jobs J] [--exercise N …]
+[--class-exercise N …]`` (the class is graded on every exercise unless its assignment is named).
 """
 
 from __future__ import annotations
@@ -107,6 +108,9 @@ def main(argv=None) -> None:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--exercise", type=int, action="append", metavar="N",
                         help="time the self-grade of these exercises only (default: all)")
+    parser.add_argument("--class-exercise", type=int, action="append", metavar="N",
+                        help="the class's assignment (repeatable; default: every exercise, "
+                             "the heaviest class run)")
     parser.add_argument("--no-isolation-overhead", action="store_true")
     args = parser.parse_args(argv)
     print(f"before: {load()}")
@@ -127,13 +131,15 @@ def main(argv=None) -> None:
         for k in range(args.class_size):
             wrong = WRONG[k % len(WRONG)].read_text(encoding="utf-8") if k % 2 else ""
             (folder / f"student{k:02d}.py").write_text(reference + "\n" + wrong, encoding="utf-8")
-        assignment = [x for n in sorted(exercise_functions(CHECKS_DIR)) for x in ("--exercise",
-                                                                               str(n))]
+        graded = args.class_exercise or sorted(exercise_functions(CHECKS_DIR))
+        assignment = [x for n in graded for x in ("--exercise", str(n))]
         seconds = run(["grade", str(folder), "--jobs", str(args.jobs), "--csv",
                        str(Path(tmp) / "grades.csv"), *assignment])
         rows = (Path(tmp) / "grades.csv").read_text(encoding="utf-8-sig").count("\n") - 1
     target = CLASS_OF_50_TARGET * args.class_size / 50
-    print(f"a class of {args.class_size} (all exercises), --jobs {args.jobs}: {seconds:.1f} s "
+    which = ("all exercises" if not args.class_exercise
+             else "exercise " + ", ".join(map(str, graded)))
+    print(f"a class of {args.class_size} ({which}), --jobs {args.jobs}: {seconds:.1f} s "
           f"({seconds / args.class_size:.2f} s per submission; {rows} gradebook rows) "
           f"{against(seconds, target)}  [{LAST_CPU[0]:.1f} CPU s: at least "
           f"{LAST_CPU[0] / args.jobs:.1f} s on {args.jobs} idle cores]")
