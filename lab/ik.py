@@ -43,6 +43,7 @@ import numpy as np
 from lab._validate import finite_array
 from lab.dh import Chain
 from lab.jacobian import geometric_jacobian
+from lab.rotations import wrap_angle
 from lab.transforms import check_transform
 
 __all__ = [
@@ -139,11 +140,6 @@ def rrr_lengths(chain) -> tuple[float, float]:
     return float(chain.rows[2].a), float(tool[0, 3])
 
 
-def _wrap(angle: np.ndarray) -> np.ndarray:
-    """Angles into (−π, π]."""
-    return np.pi - np.mod(np.pi - angle, 2 * np.pi)
-
-
 def rrr_ik_batch(chain, p) -> IKBatch:
     """Every RRR solution for each tool point of ``p`` (3,) or (..., 3), vectorized.
 
@@ -180,7 +176,7 @@ def rrr_ik_batch(chain, p) -> IKBatch:
         q1 = q1_front if shoulder == 1 else q1_front + np.pi
         q3 = elbow * np.arctan2(s3, c3)
         q2 = np.arctan2(h, shoulder * rho_front) - np.arctan2(elbow * l3 * s3, l + l3 * c3)
-        q[..., j, 0], q[..., j, 1], q[..., j, 2] = _wrap(q1), _wrap(q2), _wrap(q3)
+        q[..., j, 0], q[..., j, 1], q[..., j, 2] = wrap_angle(q1), wrap_angle(q2), wrap_angle(q3)
     valid = np.empty((*p.shape[:-1], 4), dtype=bool)
     valid[..., 0] = ~unreachable
     valid[..., 1] = ~unreachable & ~boundary

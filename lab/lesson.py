@@ -49,8 +49,9 @@ def wrap_angle(angle):
     >>> round(float(wrap_angle(3 * math.pi / 2)), 12) == round(-math.pi / 2, 12)
     True
     """
-    angle = np.asarray(angle, dtype=float)
-    wrapped = np.pi - np.mod(np.pi - angle, 2 * np.pi)  # in (−π, π]
+    from lab.rotations import wrap_angle as wrap
+
+    wrapped = wrap(angle)
     return float(wrapped) if wrapped.ndim == 0 else wrapped
 
 

@@ -78,6 +78,7 @@ __all__ = [
     "rot_y",
     "rot_z",
     "rotation_angle",
+    "wrap_angle",
 ]
 
 
@@ -144,9 +145,10 @@ def _input_tol(R) -> float:
     return 1e-9
 
 
-def _wrap(angle: np.ndarray) -> np.ndarray:
-    """Wrap angles to the half-open interval (−π, π]."""
-    wrapped = np.pi - np.mod(np.pi - angle, 2.0 * np.pi)
+def wrap_angle(angle) -> np.ndarray:
+    """``angle`` (rad, scalar or array) brought into the half-open interval (−π, π] by adding
+    whole turns (the one wrap of the lab: Euler/Cardan angles, inverse kinematics, lessons)."""
+    wrapped = np.pi - np.mod(np.pi - np.asarray(angle, dtype=float), 2.0 * np.pi)
     return np.where(wrapped <= -np.pi, wrapped + 2.0 * np.pi, wrapped)
 
 
@@ -456,7 +458,7 @@ def euler_zxz_from_matrix(R, tol: float = 1e-9) -> np.ndarray:
         "euler_zxz_from_matrix", singular, f"sin ϑ < tol = {tol:g}, ϑ ≈ 0 or π",
         "only ψ ± φ is determined there; returned φ = 0 and ψ carries the whole angle",
     )
-    return np.stack([_wrap(psi), theta, _wrap(phi)], axis=-1)
+    return np.stack([wrap_angle(psi), theta, wrap_angle(phi)], axis=-1)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -568,7 +570,7 @@ def cardan_xyz_from_matrix(R, tol: float = 1e-9) -> np.ndarray:
         "cardan_xyz_from_matrix", singular, f"cos β < tol = {tol:g}, β ≈ ±π/2",
         "only α ± γ is determined there; returned γ = 0 and α carries the whole angle",
     )
-    return np.stack([_wrap(alpha), beta, _wrap(gamma)], axis=-1)
+    return np.stack([wrap_angle(alpha), beta, wrap_angle(gamma)], axis=-1)
 
 
 # ---------------------------------------------------------------------------------------------

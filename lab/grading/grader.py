@@ -934,16 +934,6 @@ def _similarity_module(required: bool):
     return similarity
 
 
-def _similarity_keys(paths: Sequence[Path]) -> list[str]:
-    """The similarity check's key of each submission: its file name (unique in its folder;
-    the gradebook's name where two folders share one), never one that starts as the lab's own
-    modules' keys do (``lab:``)."""
-    names = [p.name for p in paths]
-    if len(set(names)) < len(names):
-        names = report.student_names(paths)
-    return [f"./{n}" if n.startswith("lab:") else n for n in names]
-
-
 def _find_copies(similarity, results: Sequence[GradeResult], keys: Sequence[str],
                  exercises) -> tuple[dict[str, str], dict]:
     """({key: graded source} of the results that have one, find_copies' matches of them)."""

@@ -27,7 +27,6 @@ import json
 import math
 import os
 import re
-import statistics
 import tempfile
 import unicodedata
 from collections.abc import Iterable, Sequence
@@ -669,48 +668,3 @@ def similarity_text(result: GradeResult) -> str:
         return ""
     partner = f" ({safe_name(match.partner)})" if match.partner else ""
     return f"{match.score:.2f}{partner}"
-
-
-def _similar_note(result: GradeResult) -> str:
-    match = getattr(result, "similarity", None)
-    if match is None or not match.flagged:
-        return ""
-    return say("report.note_similar", similarity=similarity_text(result))
-
-
-def format_class_summary(results: Sequence[GradeResult], seconds: float, jobs: int) -> str:
-    """One line per student and the class statistics (in points when every file had the same
-    maximum, else in percent of each file's own maximum: files for different exercises)."""
-    names = [safe_name(n) for n in student_names([r.submission for r in results])]
-    width = max((display_width(n) for n in names), default=7)
-    lines = []
-    for name, r in zip(names, results, strict=True):
-        score = f"{format_points(r.score)}/{format_points(r.max_score)}"
-        note = "; ".join(n for n in (notes_of(r), getattr(r, "flag", "") and say(
-            "report.note_flagged"), _similar_note(r)) if n)
-        lines.append(f"  {pad(name, width)}  {score:>9}  {status_of(r)}"
-                     + (f" ({note})" if note else ""))
-    graded = [r for r in results if not r.error]
-    scores = [r.score for r in graded]
-    top = max((r.max_score for r in results), default=0.0)
-    head = say("report.class_head", count=len(results), seconds=f"{seconds:.1f}", jobs=jobs)
-    if scores and len({r.max_score for r in graded}) > 1:  # files for different exercises
-        shares = [100 * r.score / r.max_score if r.max_score else 0.0 for r in graded]
-        head += say("report.class_shares", mean=format_points(statistics.fmean(shares)),
-                    median=format_points(statistics.median(shares)),
-                    full=sum(r.full_marks for r in graded))
-    elif scores:
-        head += say("report.class_points", mean=format_points(statistics.fmean(scores)),
-                    top=format_points(top), median=format_points(statistics.median(scores)),
-                    full=sum(r.full_marks for r in graded))
-    errors = len(results) - len(graded)
-    if errors:
-        head += say("report.class_errors", count=errors)
-    flagged = sum(1 for r in results if getattr(r, "flag", ""))
-    if flagged:
-        head += say("report.class_flagged", count=flagged)
-    similar = sum(1 for r in results if getattr(getattr(r, "similarity", None), "flagged", False))
-    if similar:
-        head += say("report.class_similar", count=similar)
-    sandbox = _isolation_lines(results[0]) if results else []
-    return "\n".join([head + ".", *sandbox, *lines])

@@ -51,12 +51,9 @@ MESSAGES = {
     "report.note_dropped": "{count} statement(s) dropped",
     "report.note_excluded": "{count} import(s) left out",
     "report.class_head": "Graded {count} submission(s) in {seconds} s ({jobs} job(s))",
-    "report.class_shares": ": mean {mean}% of each file's maximum (they were graded on "
-                           "different exercises), median {median}%, {full} with full marks",
     "report.class_points": ": mean {mean}/{top}, median {median}, {full} with full marks",
     "report.class_errors": ", {count} could not be graded",
     "report.note_flagged": "another exercise's file (see the flag column)",
-    "report.note_similar": "similar code: {similarity}",
     "report.class_flagged": ", {count} flagged as another exercise's file",
     "report.class_similar": ", {count} flagged as similar to another's code (the similarity "
                             "column; --similarity-report shows the pairs)",

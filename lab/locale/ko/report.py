@@ -50,12 +50,9 @@ MESSAGES = {
     "report.note_dropped": "제외된 문장 {count}개",
     "report.note_excluded": "제외된 import {count}개",
     "report.class_head": "제출물 {count}개를 {seconds}초 동안 채점했습니다 (동시 작업 {jobs}개)",
-    "report.class_shares": ": 평균은 각 파일 만점의 {mean}% (서로 다른 연습으로 채점됨), "
-                           "중앙값 {median}%, 만점 {full}명",
     "report.class_points": ": 평균 {mean}/{top}, 중앙값 {median}, 만점 {full}명",
     "report.class_errors": ", 채점하지 못한 제출물 {count}개",
     "report.note_flagged": "다른 연습의 파일 (flag 열 참고)",
-    "report.note_similar": "비슷한 코드: {similarity}",
     "report.class_flagged": ", 다른 연습의 파일로 표시된 제출물 {count}개",
     "report.class_similar": ", 다른 코드와 비슷하다고 표시된 제출물 {count}개 (similarity 열; "
                             "--similarity-report로 두 코드를 나란히 볼 수 있습니다)",
