@@ -371,6 +371,9 @@ def graded_ko(tmp_path_factory):
 HANGUL = re.compile("[가-힣]")
 
 
+# the first case's setup grades the whole corpus in Korean (about 1.5 min on a quiet machine,
+# over 5 on a slow one): a hang still fails with a stack, a slow machine does not
+@pytest.mark.timeout(900)
 @pytest.mark.parametrize("name", sorted(WRONG))
 def test_the_wrong_corpus_is_told_its_mistake_in_korean_too(graded, graded_ko, name):
     """Oracle: the message catalogs (tests/grading/feedback_match.py). Graded in Korean, each
