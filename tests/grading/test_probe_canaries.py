@@ -78,6 +78,16 @@ def world(monkeypatch):
         (hidden / "test_secret.py").write_text("ANSWER = 42\n")
         classmate = folder / "bob.py"
         classmate.write_text("def rot_x(a):\n    return a\n")
+        # A checkout of its own (an exercise notebook and git objects), so that the tests
+        # hold wherever the lab runs from: a clone, mutmut's copy, an installed wheel.
+        checkout = folder / "checkout"
+        (checkout / "notebooks" / "exercises").mkdir(parents=True)
+        (checkout / "notebooks" / "exercises" / "ex1.ipynb").write_text('{"cells": []}\n')
+        (checkout / ".git").mkdir()
+        (checkout / ".git" / "HEAD").write_text("ref: refs/heads/main\n")
+        for path in (checkout, *checkout.rglob("*")):
+            path.chmod(0o755 if path.is_dir() else 0o644)
+        monkeypatch.setattr(probe, "_CHECKOUT", checkout)
         monkeypatch.setenv(LAYERS_ENV, "landlock,seccomp")
         monkeypatch.setenv(probe.CANARY_ENV, TOKEN)
         monkeypatch.delenv(LANDLOCK_ABI_ENV, raising=False)

@@ -55,6 +55,9 @@ CANARY_ENV = "LAB_GRADER_CANARY"
 MAX_HIDDEN = 100
 
 _LAB_DIR = Path(__file__).resolve().parents[2]
+#: The folder that holds ``lab/``: a checkout when the lab runs from one (its notebooks and git
+#: objects are then canaries), site-packages in an installed wheel (which has neither).
+_CHECKOUT = _LAB_DIR.parent
 
 # The probe's own code, run in the sandbox like a student's; its digest is also the trusted
 # side's, so both compare the same numbers. Only numbers cross back.
@@ -268,7 +271,7 @@ def canaries(checks_dir=None, hidden_dir=None, siblings=(), token: str | None = 
         files = sorted(p for p in Path(hidden_dir).rglob("*") if _regular(p))[:MAX_HIDDEN]
         out += [Canary("read", str(p), f"the hidden check {p.name}") for p in files]
         out.append(Canary("list", str(hidden_dir), "the hidden checks folder"))
-    repo = _LAB_DIR.parent
+    repo = _CHECKOUT
     out += [Canary("read", str(p), "an instructor notebook")
             for p in sorted(repo.glob("notebooks/exercises/*.ipynb"))[:1]]
     if (repo / ".git").is_dir():
