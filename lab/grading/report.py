@@ -21,8 +21,6 @@ light.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import math
 import os
@@ -597,28 +595,6 @@ def status_of(result: GradeResult, code: bool = False) -> str:
     return say(("report.status_error", "report.status_full", "report.status_partial")[which])
 
 
-def notes_of(result: GradeResult) -> str:
-    notes = []
-    broken = getattr(result, "broken", ())
-    if broken:
-        where = ", ".join(b.where for b in broken[:5])
-        notes.append(safe_text(say("report.note_broken_one" if len(broken) == 1
-                                   else "report.note_broken_many", where=where)))
-    if result.error:
-        first = (result.error.strip().splitlines()[0] if result.error.strip()
-                 else say("report.status_error"))
-        notes.append(safe_text(first))
-    failed = [c.name for c in result.checks if not c.passed]
-    if failed and not result.error:
-        notes.append(say("report.note_lost", count=len(failed)))
-    if result.dropped:
-        notes.append(say("report.note_dropped", count=len(result.dropped)))
-    excluded = getattr(result, "excluded", ())
-    if excluded:
-        notes.append(say("report.note_excluded", count=len(excluded)))
-    return "; ".join(notes)
-
-
 #: What a spreadsheet reads as the start of a formula (OWASP's "CSV injection" list).
 FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
 
@@ -628,34 +604,6 @@ def csv_cell(text: str) -> str:
     ``=HYPERLINK(…).py`` (or a note quoting it) would otherwise be run as a formula when the
     instructor opens the CSV; such a cell gets a leading apostrophe."""
     return "'" + text if text.startswith(FORMULA_START) else text
-
-
-def gradebook_csv(results: Sequence[GradeResult]) -> str:
-    """The class's gradebook as CSV: student, total, max, one column per exercise, status (a
-    fixed English code, :data:`STATUS_CODES`), flag (why the file looks like another
-    exercise's work than the assignment's, in the language in use; empty when it does not),
-    notes (in the language in use); one row per submission, in the order given (names, flags
-    and notes one safe line each, never the start of a spreadsheet formula: :func:`csv_cell`).
-    An exercise a submission was not graded on (it is for another one) is an empty cell."""
-    names = student_names([r.submission for r in results])
-    exercises = exercises_of(results)
-    compared = any(getattr(r, "similarity_key", "") for r in results)
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["student", "total", "max", *(f"ex{n}" for n in exercises), "status", "flag",
-                *(["similarity"] if compared else []), "notes"])
-    max_score = max((r.max_score for r in results), default=0.0)
-    for name, r in zip(names, results, strict=True):
-        graded = {c.exercise for c in r.checks}
-        per = {n: format_points(sum(c.score for c in r.checks if c.exercise == n))
-               if n in graded or not r.checks else "" for n in exercises}
-        w.writerow([csv_cell(safe_name(name)),
-                    format_points(r.score), format_points(r.max_score if r.checks else max_score),
-                    *(per[n] for n in exercises), status_of(r, code=True),
-                    csv_cell(safe_text(getattr(r, "flag", ""))),
-                    *([csv_cell(similarity_text(r))] if compared else []),
-                    csv_cell(notes_of(r))])
-    return buf.getvalue()
 
 
 def similarity_text(result: GradeResult) -> str:

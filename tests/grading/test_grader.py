@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 from lab.__main__ import main
-from lab.grading import grader, report
+from lab.grading import gradebook, grader, report
 from lab.grading.grader import CheckResult, ChecksError, GradeResult, grade
 from lab.grading.isolation.sandbox import Limits
 from lab.grading.report import validate_gradescope
@@ -635,14 +635,25 @@ def test_class_grading_reports_an_unreadable_file_and_goes_on(checks, tmp_path):
     results = grader.grade_class(folder, jobs=2, checks_dir=checks, limits=FAST)
     assert [r.submission.name for r in results] == ["alice.py", "broken.ipynb"]
     assert results[0].full_marks and results[1].error and results[1].score == 0
-    rows = list(csv.DictReader(report.gradebook_csv(results).splitlines()))
-    assert rows[1]["status"] == "error" and rows[1]["max"] == "9" and rows[1]["notes"]
+    rows = _gradebook(results)
+    assert rows[1]["status"] == "error" and rows[1]["max"] == "" and rows[1]["reason"]
 
 
 # ----------------------------------------------------------------------- a cell that does not parse
 
 
 BROKEN_DOUBLE = "def double(x):\n    y = (2.0 * x\n    return np.array([y])\n"
+
+
+def _gradebook(results) -> list[dict[str, str]]:
+    """The class gradebook (lab.grading.gradebook, what a class run writes) of ``results``, one
+    dict per student."""
+    names = report.student_names([r.submission for r in results])
+    exercises = sorted({c.exercise for r in results for c in r.checks})
+    text = gradebook.gradebook_text([gradebook.ClassRow(n, r) for n, r in zip(names, results,
+                                                                              strict=True)],
+                                    exercises)
+    return list(csv.DictReader(text.removeprefix(gradebook.BOM).splitlines()))
 
 
 def _broken_notebook(folder: Path) -> Path:
@@ -696,7 +707,7 @@ def test_gradescope_and_the_gradebook_name_the_cell_first(checks, tmp_path):
     assert output[1].startswith("A cell does not parse") and "cell 3" in output[2]
     test = next(t for t in data["tests"] if t["name"] == "Exercise 1: double(x) at three inputs")
     assert "double() is in cell 3, which does not parse" in test["output"]
-    row = next(csv.DictReader(report.gradebook_csv([result]).splitlines()))
+    row = _gradebook([result])[0]
     assert row["notes"].startswith("cell 3 does not parse")
 
 
@@ -774,6 +785,6 @@ def test_a_file_named_like_a_formula_is_text_in_the_gradebook(name):
     instructor's spreadsheet shows the name instead of running it; a plain name is as it is."""
     results = [GradeResult(submission=Path(f"{name}.py"), checks=[], error=f"{name} failed"),
                GradeResult(submission=Path("kim.py"), checks=[], error="kim failed")]
-    rows = list(csv.DictReader(report.gradebook_csv(results).splitlines()))
-    assert rows[0]["student"] == "'" + name and rows[0]["notes"].startswith("'")
+    rows = _gradebook(results)
+    assert rows[0]["student"] == "'" + name and rows[0]["reason"].startswith("'")
     assert rows[1]["student"] == "kim"
