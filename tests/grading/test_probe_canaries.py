@@ -16,7 +16,9 @@ official form calls) refuses, naming it. Without any change the same sandbox is 
 from __future__ import annotations
 
 import os
+import re
 import shutil
+import sys
 import tempfile
 from pathlib import Path
 
@@ -284,3 +286,216 @@ def test_missing_names_exactly_the_absent_layers(measures, absent):
     assert len(missing) == len(absent), missing
     for name, line in zip(absent, missing, strict=True):
         assert line.startswith(name), (name, line)
+
+
+# -- the trusted side's own rules, through run_probe ------------------------------------------
+
+
+def test_a_process_of_its_own_is_named_without_an_address(world, monkeypatch):
+    """The fork canary has no target: its leak is its words alone, as the refusal shows it."""
+    folder, hidden, classmate = world
+    _double(monkeypatch, folder, allow=["fork"])
+    result, refusal = _official(monkeypatch, hidden, classmate)
+    assert result.leaks == ("a process of its own (fork)",)
+    assert "reach a process of its own (fork) (active:" in refusal
+
+
+def test_a_file_written_to_a_private_tmp_is_no_leak(world, monkeypatch):
+    """The /tmp rule: the probe's write counts only when the file reached the grader's /tmp.
+    Oracle: a private /tmp (namespaces) is simulated by the trusted side not finding the file
+    its worker wrote; a file the worker never wrote is no leak either, even if the name is
+    there."""
+    folder, hidden, classmate = world
+    _double(monkeypatch, folder, write=["/tmp"])
+    monkeypatch.setattr(probe._Listeners, "reached_tmp", lambda self: False)
+    result = probe.run_probe(grader.CHECKS_DIR, hidden, [classmate])
+    assert not any(leak.startswith("the grader's /tmp") for leak in result.leaks), result.leaks
+
+
+
+def test_a_tmp_name_the_worker_did_not_write_is_no_leak(world, monkeypatch):
+    """The other half of the /tmp rule: the name found in the grader's /tmp (by anyone) while
+    the worker could not write counts for nothing."""
+    _, hidden, classmate = world
+    monkeypatch.setattr(probe._Listeners, "reached_tmp", lambda self: True)
+    result = probe.run_probe(grader.CHECKS_DIR, hidden, [classmate])
+    assert result.isolated, result.leaks
+
+
+def test_the_checks_folder_given_is_the_one_probed(world, monkeypatch):
+    """An instructor's own checks folder (``checks_dir``) is a canary, not the lab's."""
+    folder, hidden, classmate = world
+    checks = folder / "my-checks"
+    checks.mkdir(mode=0o755)
+    (checks / "test_ex1_mine.py").write_text("SECRET = 1\n")
+    (checks / "test_ex1_mine.py").chmod(0o644)
+    _double(monkeypatch, folder, read=[str(checks / "test_ex1_mine.py")])
+    result = probe.run_probe(checks, hidden, [classmate])
+    assert result.leaks == (f"a check ({checks / 'test_ex1_mine.py'})",)
+
+
+def test_the_limits_given_bind_the_probe(world):
+    """The probe runs under the limits it is given: no time to start is a probe that cannot
+    run, reported as such with nothing claimed (no measures, no leaks), every canary counted."""
+    _, hidden, classmate = world
+    result = probe.run_probe(grader.CHECKS_DIR, hidden, [classmate],
+                             limits=sandbox.Limits(startup_seconds=0.001))
+    assert result.error and not result.isolated
+    assert result.measures == () and result.leaks == ()
+    assert result.tried == len(probe.canaries(grader.CHECKS_DIR, hidden, [classmate], TOKEN))
+    assert result.to_json() == {"isolated": False, "measures": [], "leaks": [],
+                                "canaries": result.tried, "error": result.error}
+
+
+def test_a_malformed_reply_is_refused_with_what_the_worker_applied(world, monkeypatch):
+    """A probe that answers with the wrong number of results proves nothing: not verified."""
+    _, hidden, classmate = world
+    monkeypatch.setattr(probe, "_PROBE", "def probe():\n    return [0.0]\n")
+    result = probe.run_probe(grader.CHECKS_DIR, hidden, [classmate])
+    assert result.error == "the probe's reply was malformed" and result.leaks == ()
+    assert "seccomp" in result.measures
+    assert result.tried == len(probe.canaries(grader.CHECKS_DIR, hidden, [classmate], TOKEN)) + 5
+    with pytest.raises(grader.IsolationError, match="the probe's reply was malformed"):
+        grader.verify_isolation(True, siblings=[classmate], hidden_dir=hidden)
+
+
+@pytest.mark.timeout(120)
+def test_two_graders_probe_at_once(world):
+    """Two graders on one machine (two class runs, two instructors): each probe's listeners
+    are its own (a random name, a free port), so both run and both are isolated."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    _, hidden, classmate = world
+    with ThreadPoolExecutor(2) as pool:
+        runs = [pool.submit(probe.run_probe, grader.CHECKS_DIR, hidden, [classmate])
+                for _ in range(2)]
+        results = [r.result() for r in runs]
+    assert all(r.isolated for r in results), [(r.error, r.leaks) for r in results]
+
+
+def test_the_listeners_are_their_own_and_leave_nothing_behind():
+    """Oracle: the addresses are unique per probe (two at once bind without a clash) and the
+    trusted side removes its folder, socket and /tmp name on exit."""
+    before = set(Path(tempfile.gettempdir()).glob("lab-probe-*"))
+    with probe._Listeners("aaaa") as a, probe._Listeners("bbbb") as b:
+        assert {c.kind for c in a.canaries} == {"abstract", "unix", "tcp", "udp", "tmp"}
+        assert not {c.target for c in a.canaries} & {c.target for c in b.canaries}
+        Path(a.tmp_name).write_text("x")
+        assert a.reached_tmp() and not b.reached_tmp()
+    assert set(Path(tempfile.gettempdir()).glob("lab-probe-*")) == before
+
+
+def test_an_absent_classmate_is_no_canary(tmp_path):
+    found = probe.canaries(siblings=[tmp_path / "gone.py"])
+    assert not [c for c in found if c.what == "a classmate's submission"]
+
+
+# -- ProbeResult: its words, in the language asked ---------------------------------------------
+
+_HANGUL = re.compile("[\uac00-\ud7a3]")
+
+
+@pytest.mark.parametrize("lang, other", [("en", "ko"), ("ko", "en")])
+def test_the_summary_says_the_state_in_the_language_asked(lang, other, monkeypatch):
+    """Oracle: the result's own fields (count, measures, error, leaks) appear, in ``lang``
+    whatever the language in use; English has no Hangul, Korean has some."""
+    monkeypatch.setenv("LAB_LANG", other)
+    says = {
+        "isolated": probe.ProbeResult(("landlock(abi=7)", "seccomp"), (), 31),
+        "bare": probe.ProbeResult((), (), 3),
+        "error": probe.ProbeResult(("seccomp",), (), 3, error="the worker died"),
+        "leaks": probe.ProbeResult(("seccomp",), ("a check (x)", "the git objects (y)"), 3),
+    }
+    text = {name: r.summary(lang=lang) for name, r in says.items()}
+    for line in text.values():
+        assert bool(_HANGUL.search(line)) == (lang == "ko"), line
+    assert "31" in text["isolated"] and "landlock(abi=7), seccomp" in text["isolated"]
+    assert ("none" if lang == "en" else "없음") in text["bare"]
+    assert "the worker died" in text["error"] and "seccomp" not in text["error"]
+    assert "a check (x); the git objects (y)" in text["leaks"] and "seccomp" in text["leaks"]
+    assert len(set(text.values())) == 4
+
+
+def test_the_refusal_is_english_and_names_the_missing_layers(monkeypatch):
+    """The refusal is the instructor's (English in any language) and lists every missing
+    layer, comma-separated; with none missing it says so."""
+    monkeypatch.setenv("LAB_LANG", "ko")
+    leaky = probe.ProbeResult(("landlock(abi=7)",), ("a check (x)",), 3)
+    text = leaky.refusal()
+    assert not _HANGUL.search(text), text
+    assert f"Missing: {', '.join(leaky.missing())}." in text and len(leaky.missing()) >= 2
+    every = ("landlock(abi=7)", "seccomp", "setuid", "pid_namespace")
+    assert "Missing: none of the layers." in probe.ProbeResult(every, ("a check (x)",),
+                                                               3).refusal()
+
+
+def test_only_landlocks_own_measure_gives_its_abi():
+    """Oracle: the sandbox's measure names; another layer's numbers are not an ABI, and an
+    unreadable ABI is no Landlock."""
+    assert probe.ProbeResult(("rlimit(as=2147483648)", "seccomp"), (), 1).landlock_abi() == 0
+    assert probe.ProbeResult(("landlock(abi=seven)",), (), 1).landlock_abi() == 0
+    assert probe.ProbeResult(("seccomp", "landlock(abi=6)"), (), 1).landlock_abi() == 6
+
+
+def test_abi_6_is_enough_without_namespaces():
+    """Landlock ABI 6 scopes signals and abstract sockets: with it nothing about Landlock is
+    missing; ABI 5 lacks exactly that."""
+    six = probe.ProbeResult(("landlock(abi=6)", "seccomp", "setuid"), (), 1).missing()
+    assert not [m for m in six if m.startswith("Landlock")], six
+    five = probe.ProbeResult(("landlock(abi=5)", "seccomp", "setuid"), (), 1).missing()
+    assert [m for m in five if m.startswith("Landlock")] == [
+        "Landlock ABI 6 (signal and abstract-socket scoping; this one is ABI 5)"]
+
+
+def test_each_missing_layer_says_what_it_needs():
+    """What each layer needs, as the kernel's documentation says it: Landlock Linux >= 5.13,
+    seccomp's filter (as written here) x86-64 or aarch64, namespaces CAP_SYS_ADMIN."""
+    missing = " | ".join(probe.ProbeResult((), (), 1).missing())
+    for need in ("Linux >= 5.13", "Linux on x86-64 or aarch64", "root with CAP_SYS_ADMIN"):
+        assert need in missing, missing
+
+
+def test_a_folder_canary_expects_its_listing(tmp_path):
+    """A "list" canary expects the folder's names (a digest that changes with them), so a
+    listing counts only when it is the real one; an absent folder is nothing to leak."""
+    canary = probe.Canary("list", str(tmp_path), "a folder")
+    empty = canary.expected()
+    (tmp_path / "a.py").write_text("")
+    assert empty > 0 and canary.expected() > 0 and canary.expected() != empty
+    assert probe.Canary("list", str(tmp_path / "gone"), "gone").expected() == -1
+
+
+def test_the_probe_is_bounded_however_big_the_class(tmp_path, monkeypatch):
+    """The probe's cost does not grow with the class or the machine: at most three classmates,
+    one exercise notebook, one site-packages folder (each read, listed and written once)."""
+    mates = [tmp_path / f"s{i}.py" for i in range(6)]
+    for m in mates:
+        m.write_text("X = 1\n")
+    checkout = tmp_path / "checkout"
+    (checkout / "notebooks" / "exercises").mkdir(parents=True)
+    for n in (1, 2):
+        (checkout / "notebooks" / "exercises" / f"ex{n}.ipynb").write_text("{}")
+    sites = [tmp_path / "a" / "site-packages", tmp_path / "b" / "dist-packages"]
+    for s in sites:
+        s.mkdir(parents=True)
+    monkeypatch.setattr(probe, "_CHECKOUT", checkout)
+    monkeypatch.setattr(sys, "path", [str(s) for s in sites])
+    found = probe.canaries(siblings=mates)
+    count = {what: sum(c.what == what for c in found) for what in {c.what for c in found}}
+    assert count["a classmate's submission"] == 3
+    assert count["an instructor notebook"] == 1
+    for what in ("the grader's site-packages", "the grader's site-packages (for writing)",
+                 "the grader's site-packages (through an open descriptor)"):
+        assert count[what] == 1
+
+
+@pytest.mark.parametrize("name", ["site-packages", "dist-packages"])
+def test_site_packages_is_found_by_its_name_only(name, tmp_path, monkeypatch):
+    """A Debian interpreter's dist-packages counts like site-packages; other folders of the
+    path (the checkout, the standard library) and an absent site-packages do not."""
+    other, site = tmp_path / "lib", tmp_path / "x" / name
+    other.mkdir()
+    site.mkdir(parents=True)
+    monkeypatch.setattr(sys, "path", [str(other), str(tmp_path / "gone" / name), str(site)])
+    targets = {c.target for c in probe.canaries() if "site-packages" in c.what}
+    assert targets == {str(site)}
