@@ -9,9 +9,12 @@ large, too deep, links, FIFOs) are generated in tmp_path; each test names its or
 
 from __future__ import annotations
 
+import errno
 import json
 import math
 import os
+import subprocess
+import sys
 
 import nbformat
 import numpy as np
@@ -688,3 +691,353 @@ def test_a_list_of_one_exercise_and_the_note_names_the_key(tmp_path):
     assert sub.exercises == (5,) and sub.exercises_note is None
     sub = load_submission(_with_metadata(tmp_path, {"kinematics_lab": {"exercise": "five"}}))
     assert '"kinematics_lab"' in sub.exercises_note
+
+
+# ------------------------------------------- every refusal names the file and says why, exactly
+#
+# Oracle: the English catalog's message for that failure (lab/locale/en, the words an
+# instructor reads), filled with the file's own name or path and the reason found here
+# independently (os.strerror, the decoder's and json's own errors).
+
+from lab.grading import source  # noqa: E402
+from lab.locale import say  # noqa: E402
+
+
+def _en(key, **fields):
+    return say(f"report.source.{key}", lang="en", **fields)
+
+
+def _refusal(path) -> str:
+    with pytest.raises(ValueError) as info:
+        load_submission(path)
+    return str(info.value)
+
+
+def test_each_refusal_is_the_catalogs_message_for_it(tmp_path):
+    gone = tmp_path / "gone.py"
+    assert _refusal(gone) == _en("no_such", path=str(gone))
+    plain = _py(tmp_path, "X = 1\n", "plain.py")
+    assert _refusal(plain / "x.py") == _en("cannot_read", path=str(plain / "x.py"),
+                                           why=os.strerror(errno.ENOTDIR))
+    folder = tmp_path / "folder.py"
+    folder.mkdir()
+    assert _refusal(folder) == _en("not_a_file", path=str(folder))
+    link = tmp_path / "link.py"
+    link.symlink_to(plain)
+    assert _refusal(link) == _en("link", path=str(link))
+    text = _py(tmp_path, "X = 1\n", "answer.txt")
+    assert _refusal(text) == _en("bad_suffix", name="answer.txt", suffix="'.txt'")
+    bare = _py(tmp_path, "X = 1\n", "answer")
+    assert _refusal(bare) == _en("bad_suffix", name="answer", suffix=_en("no_suffix"))
+    latin = tmp_path / "latin.py"
+    latin.write_bytes(b"X = '\xff'\n")
+    with pytest.raises(UnicodeDecodeError) as decoding:
+        latin.read_bytes().decode("utf-8")
+    detail = str(decoding.value)
+    assert _refusal(latin) == _en("not_utf8", name="latin.py", detail=detail)
+    broken = _py(tmp_path, "{not json", "broken.ipynb")
+    with pytest.raises(json.JSONDecodeError) as decoding:
+        json.loads("{not json")
+    detail = str(decoding.value)
+    assert _refusal(broken) == _en("invalid_json", name="broken.ipynb", detail=detail)
+    for body in ("[]", '{"cells": {}}'):
+        listless = _py(tmp_path, body, "listless.ipynb")
+        assert _refusal(listless) == _en("no_cells", name="listless.ipynb")
+
+
+def test_check_submission_file_says_the_same_in_this_process(tmp_path):
+    """The grader's own check (run here, not in the parsing process) raises the same texts."""
+    gone = tmp_path / "gone.ipynb"
+    with pytest.raises(ValueError) as info:
+        source.check_submission_file(gone)
+    assert str(info.value) == _en("no_such", path=str(gone))
+
+
+def test_the_limits_are_inclusive_and_their_messages_exact(tmp_path):
+    """MAX_BYTES and MAX_CODE_CHARS are the most allowed: exactly that much passes the cap
+    (a .py of MAX_BYTES then holds too much code; a notebook of MAX_BYTES, mostly outputs, is
+    graded), one more is refused with the numbers and, for a notebook, the hint."""
+    code = "X = 1\n"
+    pad = MAX_CODE_CHARS - len(code)
+    exact = _py(tmp_path, code + "#" * (pad - 1) + "\n", "exact.py")
+    assert load_submission(exact).source == "X = 1\n"
+    over = _py(tmp_path, code + "#" * pad + "\n", "over.py")
+    assert _refusal(over) == _en("too_much_code", name="over.py", chars=MAX_CODE_CHARS + 1,
+                                 limit=MAX_CODE_CHARS)
+    big = _py(tmp_path, "#" * MAX_BYTES, "big.py")
+    assert _refusal(big) == _en("too_much_code", name="big.py", chars=MAX_BYTES,
+                                limit=MAX_CODE_CHARS)
+    bigger = _py(tmp_path, "#" * (MAX_BYTES + 1), "bigger.py")
+    assert _refusal(bigger) == _en("too_large", name="bigger.py", size=MAX_BYTES + 1,
+                                   limit=MAX_BYTES, hint="")
+    nb = {"cells": [{"cell_type": "code", "source": code, "metadata": {}, "outputs": [],
+                     "execution_count": None}], "metadata": {"pad": ""}, "nbformat": 4,
+          "nbformat_minor": 5}
+    filler = MAX_BYTES - len(json.dumps(nb))
+    nb["metadata"]["pad"] = "x" * filler
+    notebook = tmp_path / "outputs.ipynb"
+    notebook.write_text(json.dumps(nb))
+    assert notebook.stat().st_size == MAX_BYTES
+    assert load_submission(notebook).source == "X = 1\n"
+    nb["metadata"]["pad"] += "x"
+    notebook.write_text(json.dumps(nb))
+    assert _refusal(notebook) == _en("too_large", name="outputs.ipynb", size=MAX_BYTES + 1,
+                                     limit=MAX_BYTES, hint=_en("clear_outputs"))
+
+
+# ---------------------------------------------------------- the parsing process and its reply
+
+
+def test_the_parsing_process_is_isolated_and_bounded(tmp_path, monkeypatch):
+    """The docstring's contract: ``python -I -S -B`` running this module on the path, no
+    stdin, its output captured, the time limit set."""
+    seen = []
+    real = source.subprocess.run
+
+    def spy(cmd, **kwargs):
+        seen.append((cmd, kwargs))
+        return real(cmd, **kwargs)
+
+    monkeypatch.setattr(source.subprocess, "run", spy)
+    path = _py(tmp_path, ROT_X)
+    load_submission(path)
+    assert seen == [([sys.executable, "-I", "-S", "-B", source._THIS_FILE, str(path)],
+                     {"stdin": subprocess.DEVNULL, "capture_output": True,
+                      "timeout": source.PARSE_LIMITS["seconds"]})]
+
+
+def test_the_parsing_process_ignores_the_environment(tmp_path, monkeypatch):
+    """-I: a PYTHONPATH holding a ``json`` that breaks everything does not reach the parser."""
+    if UNDER_MUTMUT:
+        pytest.skip("needs the parsing process (not run under mutation testing)")
+    shadow = tmp_path / "shadow"
+    shadow.mkdir()
+    (shadow / "json.py").write_text("raise SystemExit(7)\n")
+    monkeypatch.setenv("PYTHONPATH", str(shadow))
+    assert load_submission(_py(tmp_path, ROT_X)).functions == ("rot_x",)
+
+
+def _replying(monkeypatch, returncode=0, stdout=b"", timeout=False):
+    def run(cmd, **kwargs):
+        if timeout:
+            raise subprocess.TimeoutExpired(cmd, kwargs["timeout"])
+        return subprocess.CompletedProcess(cmd, returncode, stdout, b"")
+
+    monkeypatch.setattr(source.subprocess, "run", run)
+
+
+@pytest.mark.parametrize("returncode, stdout, status", [
+    (-9, b"", ("status_signal", {"signal": 9})),
+    (3, b"", ("status_exit", {"code": 3})),
+    (0, b"not json", ("status_exit", {"code": 0})),
+    (0, b'{"ok": false}', ("status_exit", {"code": 0})),
+])
+def test_a_parsing_process_that_fails_is_named_with_the_limits(returncode, stdout, status,
+                                                               tmp_path, monkeypatch):
+    """A parser killed (a signal), ended early (an exit status) or answering nonsense: the
+    file's error, naming the file, the limits and how the parser ended."""
+    path = _py(tmp_path, ROT_X, "alice.py")
+    _replying(monkeypatch, returncode, stdout)
+    key, fields = status
+    assert _refusal(path) == _en("parse_limits", name="alice.py",
+                                 mb=source.PARSE_LIMITS["memory_bytes"] // 2**20,
+                                 seconds=source.PARSE_LIMITS["seconds"], status=_en(key, **fields))
+
+
+def test_a_parse_that_takes_too_long_names_the_file_and_the_time(tmp_path, monkeypatch):
+    path = _py(tmp_path, ROT_X, "slow.py")
+    _replying(monkeypatch, timeout=True)
+    assert _refusal(path) == _en("parse_timeout", name="slow.py",
+                                 seconds=source.PARSE_LIMITS["seconds"])
+
+
+def _child(argv, monkeypatch):
+    """The parsing process's code run here: (its return value, its reply)."""
+    import contextlib
+    import io
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        code = source._parse_in_this_process(argv)
+    return code, json.loads(out.getvalue())
+
+
+def test_the_parsing_process_sets_its_limits_first_and_replies_one_line(tmp_path, monkeypatch):
+    """Oracle: PARSE_LIMITS (address space, CPU seconds with a second's grace for SIGXCPU
+    before SIGKILL); the reply is the submission; the exit status is 0 either way."""
+    import resource
+
+    calls = []
+    monkeypatch.setattr(resource, "setrlimit", lambda which, pair: calls.append((which, pair)))
+    path = _py(tmp_path, ROT_X)
+    code, reply = _child(["source.py", str(path)], monkeypatch)
+    memory, seconds = source.PARSE_LIMITS["memory_bytes"], source.PARSE_LIMITS["seconds"]
+    assert calls == [(resource.RLIMIT_AS, (memory, memory)),
+                     (resource.RLIMIT_CPU, (seconds, seconds + 1))]
+    assert code == 0 and reply["ok"] is True and reply["submission"]["functions"] == ["rot_x"]
+
+
+def test_without_resource_the_parsing_process_still_parses(tmp_path, monkeypatch):
+    """Not POSIX (no ``resource``): parsed without the limits, not a crash."""
+    monkeypatch.setitem(sys.modules, "resource", None)  # import resource -> ImportError
+    code, reply = _child(["source.py", str(_py(tmp_path, ROT_X))], monkeypatch)
+    assert code == 0 and reply["ok"] is True
+
+
+@pytest.mark.parametrize("raised, error", [
+    (lambda: source._Failure("report.source.no_cells", name="a.ipynb"),
+     {"key": "report.source.no_cells", "fields": {"name": "a.ipynb"}}),
+    (lambda: ValueError("plain words"), "plain words"),
+    (lambda: MemoryError(), {"key": "report.source.too_large_to_parse",
+                             "fields": {"name": "alice.py"}}),
+    (lambda: RecursionError(), {"key": "report.source.too_large_to_parse",
+                                "fields": {"name": "alice.py"}}),
+])
+def test_the_parsing_process_replies_each_failure_as_a_message(raised, error, tmp_path,
+                                                               monkeypatch):
+    """What the parent renders: the failure's message (its key and fields), a plain
+    ValueError's text, the file's name for running out of memory or stack."""
+    import resource
+
+    monkeypatch.setattr(resource, "setrlimit", lambda *args: None)
+
+    def fail(path):
+        raise raised()
+
+    monkeypatch.setattr(source, "_load", fail)
+    code, reply = _child(["source.py", str(tmp_path / "alice.py")], monkeypatch)
+    assert code == 0 and reply == {"ok": False, "error": error}
+
+
+# ------------------------------------------ the parser's own limits, and the files it reads
+
+
+def _failing_parse(monkeypatch, exc):
+    """ast.parse raising ``exc`` for code holding the word DEEP (as Python's parser does for
+    a nesting beyond its limits: raising it for real here could leave this process's parser
+    off balance, python/cpython#106905)."""
+    import ast
+
+    real = ast.parse
+
+    def parse(code, *args, **kwargs):
+        if "DEEP" in code:
+            raise exc
+        return real(code, *args, **kwargs)
+
+    monkeypatch.setattr(source.ast, "parse", parse)
+
+
+@pytest.mark.parametrize("exc, reason", [
+    (RecursionError(), ("parser_deep", {})),
+    (MemoryError(), ("parser_deep", {})),
+    (ValueError("source code string cannot contain null bytes"),
+     ("cannot_parse", {"detail": "source code string cannot contain null bytes"})),
+])
+def test_what_the_parser_cannot_take_sinks_a_py_but_only_its_cell(exc, reason, tmp_path,
+                                                                  monkeypatch):
+    """A .py the parser cannot take is the file's error, saying why; the same code in a
+    notebook cell is that cell dropped and recorded as broken (no line, no text: the parser
+    gave none), the other cells kept."""
+    _failing_parse(monkeypatch, exc)
+    why = _en(reason[0], **reason[1])
+    with pytest.raises(ValueError) as info:
+        source._load(_py(tmp_path, "DEEP = 1\n", "deep.py"))
+    assert str(info.value) == _en("cannot_be_graded", name="deep.py", reason=why)
+    sub = source._load(_notebook(tmp_path, [ROT_X, "def rot_y(a):\n    return DEEP\n"]))
+    assert sub.functions == ("rot_x",)
+    assert [source._render(d) for d in sub.dropped] == [
+        _en("skipped_cell", where=_en("cell", cell=2), reason=why)]
+    (cell,) = sub.broken
+    assert (cell.cell, cell.line, cell.text, cell.defines) == (2, None, "", ("rot_y",))
+    assert source._render(cell.reason) == why
+
+
+@pytest.mark.parametrize("error, reason", [
+    (SyntaxError("", ("<unknown>", None, None, None)), ("syntax", "SyntaxError: invalid syntax")),
+    (IndentationError("unexpected indent", ("<unknown>", None, None, "   ")),
+     ("syntax", "IndentationError: unexpected indent")),
+])
+def test_a_syntax_error_without_a_line_is_said_without_one(error, reason, tmp_path, monkeypatch):
+    """A syntax error the parser gives no line (or no message) for: its kind and message
+    ("invalid syntax" when empty), no line number, no quoted text."""
+    _failing_parse(monkeypatch, error)
+    sub = source._load(_notebook(tmp_path, ["X_DEEP = 1\n", ROT_X]))
+    (cell,) = sub.broken
+    assert source._render(cell.reason) == reason[1]
+    assert (cell.line, cell.text) == (None, "")
+
+
+def test_a_race_after_the_check_is_still_refused(tmp_path, monkeypatch):
+    """The file is opened without following a link and without blocking: a link or a FIFO
+    swapped in after the check (simulated: the check passes anything) is refused, never
+    followed or waited on; another open error names the path and the reason."""
+    monkeypatch.setattr(source, "check_submission_file", lambda path: None)
+    target = _py(tmp_path, "X = 1\n", "target.py")
+    link = tmp_path / "link.py"
+    link.symlink_to(target)
+    with pytest.raises(ValueError) as info:
+        source._read(link, ".py")
+    assert str(info.value) == _en("link", path=str(link))
+    fifo = tmp_path / "fifo.py"
+    os.mkfifo(fifo)
+    with pytest.raises(ValueError) as info:
+        source._read(fifo, ".py")
+    assert str(info.value) == _en("not_a_file", path=str(fifo))
+
+    def denied(*args):
+        raise PermissionError(errno.EACCES, os.strerror(errno.EACCES))
+
+    monkeypatch.setattr(source.os, "open", denied)
+    with pytest.raises(ValueError) as info:
+        source._read(target, ".py")
+    assert str(info.value) == _en("cannot_read", path=str(target),
+                                  why=os.strerror(errno.EACCES))
+
+
+def test_a_notebook_whose_json_exhausts_memory_says_so(tmp_path, monkeypatch):
+    def exhausted(text):
+        raise MemoryError
+
+    monkeypatch.setattr(source.json, "loads", exhausted)
+    with pytest.raises(ValueError) as info:
+        source._notebook(tmp_path / "huge.ipynb", "{}")
+    assert str(info.value) == _en("json_memory", name="huge.ipynb")
+
+
+def test_odd_cells_are_passed_over(tmp_path):
+    """A cell that is not an object, and a code cell with no source, hold nothing to grade;
+    the other cells are graded as usual."""
+    path = tmp_path / "odd.ipynb"
+    code = {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None}
+    path.write_text(json.dumps({"cells": ["junk", dict(code), dict(code, source=ROT_X)],
+                                "metadata": {}, "nbformat": 4, "nbformat_minor": 5}))
+    sub = source._load(path)
+    assert sub.path == path and sub.functions == ("rot_x",) and sub.dropped == ()
+
+
+def test_relative_and_dotted_imports_are_judged_by_their_module(tmp_path):
+    """Oracle: the student runtime (stdlib and numpy). ``from .os import x`` is relative (a
+    submission is no package): left out; ``import numpy.linalg`` and ``import os.path`` are
+    numpy's and the standard library's: kept."""
+    sub = load_submission(_py(tmp_path, "from .os import path\nimport numpy.linalg\n"
+                                        "import os.path\n" + ROT_X))
+    assert "from .os import path" not in sub.source
+    assert "import numpy.linalg" in sub.source and "import os.path" in sub.source
+    assert sub.excluded_names == ("path",)
+
+
+def test_a_dropped_statement_quotes_itself_not_its_neighbour(tmp_path):
+    """The quoted text of a dropped statement ends where the statement does, even with
+    another statement after it on the same line."""
+    sub = load_submission(_py(tmp_path, "print(1); X = 2\n"))
+    assert sub.source == "X = 2\n"
+    (dropped,) = sub.dropped
+    assert dropped.startswith(f"{_en('line', line=1)}: print(1) ("), dropped
+
+
+def test_a_broken_cell_guesses_at_most_max_guessed_functions(tmp_path):
+    defs = "".join(f"def f{i}(a):\n    return a\n" for i in range(source.MAX_GUESSED + 10))
+    sub = load_submission(_notebook(tmp_path, [defs + "def broken(:\n"]))
+    (cell,) = sub.broken
+    assert cell.defines == tuple(f"f{i}" for i in range(source.MAX_GUESSED))
