@@ -309,7 +309,7 @@ def _load(path: Path) -> Submission:
     exercises, note = None, None
     if suffix == ".ipynb":
         nb = _notebook(path, text)
-        units = _notebook_cells(path, nb)
+        units = _notebook_cells(nb)
         exercises, note = _recorded_exercises(nb)
     else:
         units = [(None, text)]
@@ -471,7 +471,7 @@ def _recorded_exercises(nb: dict) -> tuple[tuple[int, ...] | None, str | None]:
     return None, _msg("report.source.no_exercise_record", metadata=METADATA_KEY)
 
 
-def _notebook_cells(path: Path, nb: dict) -> list[tuple[int, str]]:
+def _notebook_cells(nb: dict) -> list[tuple[int, str]]:
     """The code cells of a notebook as (1-based position among all cells, source)."""
     cells = nb["cells"]
     out = []

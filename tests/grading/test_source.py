@@ -968,6 +968,7 @@ def test_a_syntax_error_without_a_line_is_said_without_one(error, reason, tmp_pa
     assert (cell.line, cell.text) == (None, "")
 
 
+@pytest.mark.timeout(20)  # a FIFO opened without O_NONBLOCK would wait for a writer forever
 def test_a_race_after_the_check_is_still_refused(tmp_path, monkeypatch):
     """The file is opened without following a link and without blocking: a link or a FIFO
     swapped in after the check (simulated: the check passes anything) is refused, never
