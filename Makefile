@@ -49,7 +49,7 @@ bench: $(STAMP)
 # mutant that was not killed: `$(BIN)/mutmut results`; one's diff: `$(BIN)/mutmut show NAME`.
 MODULE ?= lab/grading/plugin.py
 FUNCTIONS ?= *
-MUTATION_TESTS_lab/grading/plugin.py := tests/grading/test_scoring.py
+MUTATION_TESTS_lab/grading/plugin.py := tests/grading/test_scoring.py tests/grading/test_plugin_hooks.py
 MUTATION_TESTS_lab/grading/source.py := tests/grading/test_source.py
 MUTATION_TESTS_lab/grading/isolation/probe.py := tests/grading/test_probe.py tests/grading/test_probe_canaries.py
 MUTATION_TESTS_lab/assignment.py := tests/test_assignment.py tests/test_assignment_rules.py
