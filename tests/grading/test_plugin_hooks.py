@@ -19,16 +19,19 @@ rules (points × credit / cases).
 from __future__ import annotations
 
 import json
+import re
 import textwrap
 from pathlib import Path
+from types import SimpleNamespace
+from typing import ClassVar
 
 import pytest
 
 import lab.grading.plugin as plugin  # imported once, before pytester's runs (their snapshot)
-from lab.grading import grader
+from lab.grading import grader, source
 from lab.grading.isolation import sandbox
 from lab.grading.isolation.sandbox import Limits, StudentError
-from lab.grading.report import HIDDEN, VISIBLE, format_points
+from lab.grading.report import HIDDEN, VISIBLE
 from lab.locale import ENV, say
 
 pytest_plugins = ["pytester"]
@@ -91,7 +94,7 @@ def grade(pytester: pytest.Pytester, monkeypatch: pytest.MonkeyPatch):
             args += ["--lab-results", str(run_dir / "results.json")]
         monkeypatch.setenv(ENV, lang)
         result = pytester.runpytest_inprocess(
-            *args, "-W", "ignore::pytest.PytestAssertRewriteWarning", *options)
+            *args, "-W", "ignore::pytest.PytestAssertRewriteWarning", "--tb=native", *options)
         return _Run(result, run_dir)
 
     return run
@@ -577,6 +580,7 @@ RULES = '''
         """assert with cases"""
         cases.check(True)
         cases.check(False)
+        cases.check(True)
         raise AssertionError("boom")
 
 
@@ -651,6 +655,16 @@ RULES = '''
     @pytest.mark.points(2)
     def test_setup_fails(broken):
         """setup fails"""
+
+
+    @pytest.mark.points(2)
+    def test_student_error_after_require(cases):
+        """student error after require"""
+        try:
+            cases.require(False, "the model did not load")
+        except BaseException:
+            pass
+        raise StudentError("missing", "the submission defines no function rot_y()")
 '''
 
 
@@ -678,8 +692,8 @@ def test_the_scoring_rules_of_a_check(grade, lang):
         "all credited": (2.0, "passed", s("report.all_passed", total=3)),
         "uncredited": (0.333333, "failed", s("report.all_passed", total=3) + "\n"
                        + s("report.uncredited_many", count=2, func="f")),
-        "assert with cases": (2.0, "failed", s("report.some_passed", passed=1, total=2,
-                                                index=2)
+        "assert with cases": (2.666667, "failed", s("report.some_passed", passed=2, total=3,
+                                                     index=2)
                               + "\n" + finish("AssertionError: boom")),
         "assert after full cases": (4.0, "failed", finish("AssertionError: late")),
         "fail with cases": (0.333333, "failed",
@@ -689,6 +703,8 @@ def test_the_scoring_rules_of_a_check(grade, lang):
         "raises": (0.0, "failed", finish("ValueError: bad shape")),
         "require": (0.0, "failed", "the model did not load"),
         "student error": (0.0, "failed", s("report.missing", func="rot_x")),
+        # the student's error escaped last: it is the reason, not the caught require
+        "student error after require": (0.0, "failed", s("report.missing", func="rot_y")),
         "one class": (0.0, "failed", finish(one_class)),
         "one class failing": (0.0, "failed", finish(one_class)),
         "setup fails": (0.0, "failed", s("report.could_not_start",
@@ -696,24 +712,24 @@ def test_the_scoring_rules_of_a_check(grade, lang):
     }
     assert {e["name"]: (e["score"], e["status"], e["output"]) for e in run.results} == expected
     # a passed check whose cases are not all credited fails in pytest's report too
-    run.result.assert_outcomes(passed=2, failed=10, skipped=2, errors=1)
-    assert "lab score: 10.67/28 over 13 check(s)" in run.result.outlines
+    run.result.assert_outcomes(passed=2, failed=11, skipped=2, errors=1)
+    assert "lab score: 11.33/30 over 14 check(s)" in run.result.outlines
     assert s("report.uncredited_many", count=2, func="f") in run.out
 
 
 def test_the_score_of_a_check_stays_within_its_points(grade):
     """Module doc (results): a check's score is between 0 and its points; with every case
-    credited it is exactly its points (not a rounded quotient)."""
+    credited it is exactly its points (not a quotient rounded to 6 digits)."""
     run = grade({"test_ex1_thirds.py": '''
         import pytest
 
 
-        @pytest.mark.points(0.7)
+        @pytest.mark.points(1 / 3)
         def test_thirds(cases):
             for k in range(3):
                 cases.check(True, func="f", expected=float(k))
     '''})
-    assert run.results[0]["score"] == 0.7
+    assert run.results[0]["score"] == 1 / 3
     assert run.results[0]["status"] == "passed"
 
 
@@ -723,9 +739,9 @@ class _FakeProcess:
     """The sandbox's StudentProcess, recording: ``events`` gets ("start", n, limits),
     ("close", n); ``fail`` is raised by ``__enter__`` (None: starts)."""
 
-    events: list = []
-    fail: BaseException | None = None
-    serial = 0
+    events: ClassVar[list] = []
+    fail: ClassVar[BaseException | None] = None
+    serial: ClassVar[int] = 0
 
     def __init__(self, submission, limits):
         type(self).serial += 1
@@ -749,9 +765,19 @@ class _FakeProcess:
         return self.n
 
 
+def _fake_load(path):
+    """lab.grading.source.load_submission, without its parsing process: the submission
+    ``path`` with the names of its left-out imports (its lines ``import <name>``)."""
+    _FakeProcess.events.append(("load", Path(path).name))
+    text = Path(path).read_text(encoding="utf-8")
+    return SimpleNamespace(path=path, excluded_names=tuple(re.findall(r"^import (\w+)$", text,
+                                                                       re.MULTILINE)))
+
+
 @pytest.fixture
 def fake_process(monkeypatch):
     monkeypatch.setattr(sandbox, "StudentProcess", _FakeProcess)
+    monkeypatch.setattr(source, "load_submission", _fake_load)
     monkeypatch.setattr(_FakeProcess, "events", [])
     monkeypatch.setattr(_FakeProcess, "fail", None)
     monkeypatch.setattr(_FakeProcess, "serial", 0)
@@ -796,8 +822,9 @@ def test_hidden_checks_get_a_fresh_worker_after_the_visible_one_is_closed(grade,
                 hidden={"test_ex2_w.py": HIDDEN_WORKER},
                 submission="import mujoco\n\ndef f(x):\n    return mujoco.x\n")
     limits = Limits(call_seconds=2.5)
-    assert fake_process.events == [("start", 1, limits), ("close", 1), ("start", 2, limits),
-                                   ("close", 2)]
+    assert fake_process.events == [("load", "submission.py"), ("start", 1, limits),
+                                   ("close", 1), ("load", "submission.py"),
+                                   ("start", 2, limits), ("close", 2)]
     assert run.seen("order.txt").split() == ["v1:1", "v2:1", "h1:2", "h2:2"]
     reason = say("report.not_in_grading", lang="en", name="mujoco")
     assert run.by_name()["v2"]["output"] == ("NameError: name 'mujoco' is not defined\n"
@@ -810,7 +837,8 @@ def test_the_default_limits_and_one_worker_for_visible_checks_only(grade, fake_p
     visible checks only starts one worker, closed at the end; a name that is not a left-out
     import's gets no note."""
     run = grade({"test_ex1_w.py": WORKER}, "--no-hidden")
-    assert fake_process.events == [("start", 1, Limits()), ("close", 1)]
+    assert fake_process.events == [("load", "submission.py"), ("start", 1, Limits()),
+                                   ("close", 1)]
     assert run.by_name()["v2"]["output"] == "NameError: name 'mujoco' is not defined"
 
 
@@ -822,7 +850,8 @@ def test_a_worker_that_cannot_start_fails_every_check_of_its_phase(grade, fake_p
     message = "importing the submission failed: the submission defines no function g()"
     fake_process.fail = StudentError("import", message)
     run = grade({"test_ex1_w.py": WORKER}, hidden={"test_ex2_w.py": HIDDEN_WORKER}, lang=lang)
-    assert [event[:2] for event in fake_process.events] == [("start", 1), ("start", 2)]
+    assert [event[:2] for event in fake_process.events] == [
+        ("load", "submission.py"), ("start", 1), ("load", "submission.py"), ("start", 2)]
     text = say("report.import_failed", lang=lang,
                inner=say("report.missing", lang=lang, func="g"))
     assert [(e["score"], e["output"]) for e in run.results] == [(0.0, text)] * 4
@@ -836,7 +865,8 @@ def test_a_worker_the_grader_cannot_start_stops_the_run(grade, fake_process):
     after it stay "not run"."""
     fake_process.fail = OSError("no user namespaces")
     run = grade({"test_ex1_w.py": WORKER}, hidden={"test_ex2_w.py": HIDDEN_WORKER})
-    assert [event[:2] for event in fake_process.events] == [("start", 1)]
+    assert [event[:2] for event in fake_process.events] == [("load", "submission.py"),
+                                                             ("start", 1)]
     not_run = say("report.not_run", lang="en")
     assert [e["output"] for e in run.results] == [
         say("report.could_not_start", lang="en", error="OSError: no user namespaces"),
@@ -851,6 +881,7 @@ def test_no_submission_fails_a_check_of_the_student(grade, fake_process):
     run = grade({"test_ex1_w.py": WORKER}, "--no-hidden", submission=None, results=False)
     assert fake_process.events == []
     assert run.out.count("no submission to grade: give --submission PATH") >= 2
+    assert "plugin.py" not in run.out  # the reason only, not the plugin's traceback
     run.result.assert_outcomes(errors=2)
     assert "lab score: 0/2 over 2 check(s)" in run.result.outlines
 
@@ -1002,3 +1033,65 @@ def test_error_texts_are_cut_to_twenty_lines(monkeypatch):
     assert plugin._error_text(info, "finish", frozenset({"lab"})) == (
         "NameError: name 'lab' is not defined\n"
         + say("report.not_in_grading", lang="ko", name="lab"))
+
+
+def test_relative_paths_are_read_once_at_the_start(grade, pytester):
+    """Module doc (options): --hidden-dir DIR and --lab-results PATH are the folder and the file
+    as given when the run starts (relative to its working directory): the checks of that folder
+    are hidden, and the results land in that file even if a check changes the working
+    directory."""
+    (pytester.path / "extra").mkdir()
+    (pytester.path / "extra" / "test_ex2_more.py").write_text(
+        "import pytest\n\n@pytest.mark.points(1)\ndef test_more():\n    pass\n")
+    (pytester.path / "elsewhere").mkdir()
+    (pytester.path / "elsewhere" / "case0").mkdir()
+    check = '''
+        import os
+
+        import pytest
+
+
+        @pytest.mark.points(1)
+        def test_moves():
+            os.chdir(os.path.join(os.path.dirname(__file__), "..", "..", "..", "elsewhere"))
+    '''
+    run = grade({"test_ex1_moves.py": check}, "--hidden-dir", "extra", "--lab-results",
+                "case0/relative.json", results=False)
+    results = json.loads((pytester.path / "case0" / "relative.json").read_text())
+    assert [(e["name"], e["visibility"], e["score"]) for e in results] == [
+        ("moves", VISIBLE, 1.0), ("more", HIDDEN, 1.0)]
+    assert not (pytester.path / "elsewhere" / "case0" / "relative.json").exists()
+    run.result.assert_outcomes(passed=2)
+
+
+def test_the_options_and_markers_are_documented_in_pytest_s_help(pytester, monkeypatch):
+    """Module doc (options, markers): ``pytest --help`` lists the lab's options in their own
+    group, each with its argument and what it does, and ``pytest --markers`` the four markers
+    with their arguments and meaning, as the module doc describes them."""
+    monkeypatch.setenv("PYTEST_DISABLE_PLUGIN_AUTOLOAD", "1")
+    quiet = ("-W", "ignore::pytest.PytestAssertRewriteWarning")
+    helped = " ".join(" ".join(pytester.runpytest_inprocess(
+        "-p", "lab.grading.plugin", "--help", *quiet).outlines).split())
+    group = helped[helped.index("the kinematics lab's autograder:"):]
+    for option, meaning in [
+            ("--submission=PATH", "the student's notebook or .py file to grade"),
+            ("--lab-results=PATH", "write the per-check results (score, feedback) to PATH as "
+                                   "JSON"),
+            ("--exercise=N", "run only the checks of exercise N (repeatable)"),
+            ("--hidden-dir=DIR", "a folder of instructor check files, collected too; their "
+                                 "checks are hidden unless marked hidden(False)"),
+            ("--no-hidden", "leave out the hidden checks"),
+            ("--lab-limits=JSON", "the student process's limits, as a JSON object of "
+                                  "lab.grading.isolation.sandbox.Limits fields")]:
+        assert f" {option} {meaning} " in group, option
+    markers = pytester.runpytest_inprocess("-p", "lab.grading.plugin", "--markers",
+                                           *quiet).outlines
+    for marker in [
+            "points(p): the check's maximum score (required on every check)",
+            "exercise(n): the exercise the check belongs to (default: the N of the file name "
+            "test_ex<N>_*.py)",
+            "hidden(flag=True): details shown after the grades are published (Gradescope "
+            "visibility after_published); the terminal shows the score only",
+            "title(ko=...): the check's title in Korean, shown under --lang ko (the English "
+            "title is the docstring's first line)"]:
+        assert f"@pytest.mark.{marker}" in markers, marker
