@@ -640,6 +640,12 @@ RULES = '''
 
 
     @pytest.mark.points(2)
+    def test_name_error(cases):
+        """name error"""
+        raise StudentError("exception", "NameError: name 'mujoco' is not defined", "NameError")
+
+
+    @pytest.mark.points(2)
     def test_one_class(cases):
         """one class"""
         cases.classify(True, want=True, func="p")
@@ -705,6 +711,8 @@ def test_the_scoring_rules_of_a_check(grade, lang):
         "student error": (0.0, "failed", s("report.missing", func="rot_x")),
         # the student's error escaped last: it is the reason, not the caught require
         "student error after require": (0.0, "failed", s("report.missing", func="rot_y")),
+        # no worker started, so no left-out import is known: no note
+        "name error": (0.0, "failed", "NameError: name 'mujoco' is not defined"),
         "one class": (0.0, "failed", finish(one_class)),
         "one class failing": (0.0, "failed", finish(one_class)),
         "setup fails": (0.0, "failed", s("report.could_not_start",
@@ -712,8 +720,8 @@ def test_the_scoring_rules_of_a_check(grade, lang):
     }
     assert {e["name"]: (e["score"], e["status"], e["output"]) for e in run.results} == expected
     # a passed check whose cases are not all credited fails in pytest's report too
-    run.result.assert_outcomes(passed=2, failed=11, skipped=2, errors=1)
-    assert "lab score: 11.33/30 over 14 check(s)" in run.result.outlines
+    run.result.assert_outcomes(passed=2, failed=12, skipped=2, errors=1)
+    assert "lab score: 11.33/32 over 15 check(s)" in run.result.outlines
     assert s("report.uncredited_many", count=2, func="f") in run.out
 
 
@@ -737,10 +745,11 @@ def test_the_score_of_a_check_stays_within_its_points(grade):
 
 class _FakeProcess:
     """The sandbox's StudentProcess, recording: ``events`` gets ("start", n, limits),
-    ("close", n); ``fail`` is raised by ``__enter__`` (None: starts)."""
+    ("close", n) (closed as a ``with`` block that ended without an exception); ``fail[n]`` is
+    raised by the n-th process's ``__enter__`` (none: it starts)."""
 
     events: ClassVar[list] = []
-    fail: ClassVar[BaseException | None] = None
+    fail: ClassVar[dict[int, BaseException]] = {}
     serial: ClassVar[int] = 0
 
     def __init__(self, submission, limits):
@@ -751,11 +760,12 @@ class _FakeProcess:
 
     def __enter__(self):
         self.events.append(("start", self.n, self.limits))
-        if self.fail is not None:
-            raise self.fail
+        if self.n in self.fail:
+            raise self.fail[self.n]
         return self
 
     def __exit__(self, *exc):
+        assert exc == (None, None, None), exc
         self.events.append(("close", self.n))
 
     def call(self, func, *args):
@@ -779,7 +789,7 @@ def fake_process(monkeypatch):
     monkeypatch.setattr(sandbox, "StudentProcess", _FakeProcess)
     monkeypatch.setattr(source, "load_submission", _fake_load)
     monkeypatch.setattr(_FakeProcess, "events", [])
-    monkeypatch.setattr(_FakeProcess, "fail", None)
+    monkeypatch.setattr(_FakeProcess, "fail", {})
     monkeypatch.setattr(_FakeProcess, "serial", 0)
     return _FakeProcess
 
@@ -848,7 +858,7 @@ def test_a_worker_that_cannot_start_fails_every_check_of_its_phase(grade, fake_p
     raised again for every check of that phase (one start per phase), its sandbox message in
     the language of $LAB_LANG."""
     message = "importing the submission failed: the submission defines no function g()"
-    fake_process.fail = StudentError("import", message)
+    fake_process.fail = {1: StudentError("import", message), 2: StudentError("import", message)}
     run = grade({"test_ex1_w.py": WORKER}, hidden={"test_ex2_w.py": HIDDEN_WORKER}, lang=lang)
     assert [event[:2] for event in fake_process.events] == [
         ("load", "submission.py"), ("start", 1), ("load", "submission.py"), ("start", 2)]
@@ -857,13 +867,24 @@ def test_a_worker_that_cannot_start_fails_every_check_of_its_phase(grade, fake_p
     assert [(e["score"], e["output"]) for e in run.results] == [(0.0, text)] * 4
     assert not (run.run_dir / "order.txt").exists()
     run.result.assert_outcomes(errors=4)
+    # the visible worker's failure is not the hidden phase's: its fresh worker starts
+    fake_process.events.clear()
+    fake_process.serial = 0
+    fake_process.fail = {1: StudentError("import", message)}
+    run = grade({"test_ex1_w.py": WORKER}, hidden={"test_ex2_w.py": HIDDEN_WORKER}, lang=lang)
+    assert [event[:2] for event in fake_process.events] == [
+        ("load", "submission.py"), ("start", 1), ("load", "submission.py"), ("start", 2),
+        ("close", 2)]
+    assert [(e["name"], e["score"]) for e in run.results] == [("v1", 0.0), ("h1", 1.0),
+                                                              ("v2", 0.0), ("h2", 1.0)]
+    assert run.seen("order.txt").split() == ["h1:2", "h2:2"]
 
 
 def test_a_worker_the_grader_cannot_start_stops_the_run(grade, fake_process):
     """Module doc (workers) / _Workers: a start-up failure that is not the student's (the
     grader's own) stops the run after the first check that asked for the worker; the checks
     after it stay "not run"."""
-    fake_process.fail = OSError("no user namespaces")
+    fake_process.fail = {1: OSError("no user namespaces")}
     run = grade({"test_ex1_w.py": WORKER}, hidden={"test_ex2_w.py": HIDDEN_WORKER})
     assert [event[:2] for event in fake_process.events] == [("load", "submission.py"),
                                                              ("start", 1)]
@@ -880,8 +901,9 @@ def test_no_submission_fails_a_check_of_the_student(grade, fake_process):
     for the student's functions cannot start, with the reason; no process starts."""
     run = grade({"test_ex1_w.py": WORKER}, "--no-hidden", submission=None, results=False)
     assert fake_process.events == []
-    assert run.out.count("no submission to grade: give --submission PATH") >= 2
-    assert "plugin.py" not in run.out  # the reason only, not the plugin's traceback
+    # each check's error report is the reason alone, not the plugin's traceback
+    assert run.result.outlines.count("no submission to grade: give --submission PATH") == 2
+    assert "plugin.py" not in run.out
     run.result.assert_outcomes(errors=2)
     assert "lab score: 0/2 over 2 check(s)" in run.result.outlines
 
@@ -953,17 +975,12 @@ def test_each_sandbox_message_is_put_in_the_language_in_use(monkeypatch, lang):
         "report.import_again", lang=lang,
         inner=say("report.import_failed", lang=lang, inner=say("report.missing", lang=lang,
                                                                 func="g")))
-    deep = missing
+    deep, want = missing, missing
     for _ in range(4):
         deep = say("report.import_failed", lang="en", inner=deep)
-    want = missing
-    for _ in range(4):
         want = say("report.import_failed", lang=lang, inner=want)
-    # three levels translated, the innermost two left in English
-    want = say("report.import_failed", lang=lang, inner=say(
-        "report.import_failed", lang=lang, inner=say("report.import_failed", lang=lang,
-                                                     inner=say("report.import_failed",
-                                                               lang=lang, inner=missing))))
+    # four nested messages: the recursion stops after three levels, so the fourth's inner
+    # message (the missing function) stays in English
     assert plugin._sandbox_text(deep) == want
     assert plugin._sandbox_text("ZeroDivisionError: division by zero") == \
         "ZeroDivisionError: division by zero"
