@@ -69,13 +69,15 @@ class _Run:
 @pytest.fixture
 def grade(pytester: pytest.Pytester, monkeypatch: pytest.MonkeyPatch):
     """``grade(checks, *options, hidden=None, lang="en", submission=SUBMISSION,
-    results=True)``: write the check files ({name: source}; ``hidden`` those of the
-    ``--hidden-dir``) and run the plugin on them in process, as the grader runs it."""
+    results=True, plugins=())``: write the check files ({name: source}; ``hidden`` those of
+    the ``--hidden-dir``) and run the plugin on them in process, as the grader runs it (with
+    ``plugins``, objects of more hooks, too)."""
     monkeypatch.setenv("PYTEST_DISABLE_PLUGIN_AUTOLOAD", "1")  # as grader._pytest_env
     count = iter(range(1000))
 
     def run(checks: dict[str, str], *options: str, hidden: dict[str, str] | None = None,
-            lang: str = "en", submission: str | None = SUBMISSION, results: bool = True) -> _Run:
+            lang: str = "en", submission: str | None = SUBMISSION, results: bool = True,
+            plugins: tuple = ()) -> _Run:
         root = pytester.path / f"case{next(count)}"
         sources = {"checks": checks, "hidden": hidden}
         for folder, files in sources.items():
@@ -94,7 +96,8 @@ def grade(pytester: pytest.Pytester, monkeypatch: pytest.MonkeyPatch):
             args += ["--lab-results", str(run_dir / "results.json")]
         monkeypatch.setenv(ENV, lang)
         result = pytester.runpytest_inprocess(
-            *args, "-W", "ignore::pytest.PytestAssertRewriteWarning", "--tb=native", *options)
+            *args, "-W", "ignore::pytest.PytestAssertRewriteWarning", "--tb=native", *options,
+            plugins=list(plugins))
         return _Run(result, run_dir)
 
     return run
@@ -198,9 +201,9 @@ NAMES = '''
 
 
     @pytest.mark.points(1)
-    @pytest.mark.title(ko="  첫째 검사.  ")
+    @pytest.mark.title(ko="  첫째 검사: X.  ")
     def test_titled():
-        """First check."""
+        """First check: X."""
 
 
     @pytest.mark.points(1)
@@ -241,7 +244,7 @@ def test_a_check_is_named_by_its_title_under_ko_and_its_docstring_under_en(grade
     run = grade({"test_ex2_names.py": NAMES}, lang=lang)
     ko = lang == "ko"
     assert [e["name"] for e in run.results] == [
-        "첫째 검사" if ko else "First check", "no_doc", "빈 docstring" if ko else "blank_doc",
+        "첫째 검사: X" if ko else "First check: X", "no_doc", "빈 docstring" if ko else "blank_doc",
         "Each n [one]", "Each n [two]", "Frames.tool", "도구 점" if ko else "Tool point"]
     assert {e["exercise"] for e in run.results} == {2}
 
@@ -327,9 +330,21 @@ def test_exercise_and_no_hidden_select_checks(grade):
     run = grade(CHECKS, "--no-hidden", hidden={"test_ex2_hidden.py": IN_HIDDEN})
     assert [e["name"] for e in run.results] == ["v", "zero", "seven", "zero", "seven", "hv"]
     run.result.assert_outcomes(passed=6, deselected=3)
-    run = grade(CHECKS, "--exercise", "7", "--no-hidden")
+    spy = _Deselected()
+    run = grade(CHECKS, "--exercise", "7", "--no-hidden", plugins=(spy,))
     assert [e["name"] for e in run.results] == ["seven", "seven"]
     run.result.assert_outcomes(passed=2, deselected=5)
+    assert spy.names == ["test_h", "test_v", "test_h2", "test_zero", "test_zero"]
+
+
+class _Deselected:
+    """A plugin that records the names of the checks pytest was told were deselected."""
+
+    def __init__(self):
+        self.names: list[str] = []
+
+    def pytest_deselected(self, items):
+        self.names += [item.name for item in items]
 
 
 def test_the_hidden_dir_is_collected_once_when_also_given(grade, pytester):
@@ -338,6 +353,15 @@ def test_the_hidden_dir_is_collected_once_when_also_given(grade, pytester):
     run = grade({"test_ex1_vis.py": VISIBILITY}, str(pytester.path / "case0" / "run" / "hidden"),
                 hidden={"test_ex2_hidden.py": IN_HIDDEN})
     assert [e["name"] for e in run.results] == ["h", "v", "h2", "hd", "hv"]
+    # so too with pytest's --keep-duplicates, and a folder whose path has a space
+    spaced = pytester.path / "more checks"
+    spaced.mkdir()
+    (spaced / "test_ex2_more.py").write_text(
+        "import pytest\n\n@pytest.mark.points(1)\ndef test_more():\n    pass\n")
+    run = grade({"test_ex1_vis.py": VISIBILITY}, "--keep-duplicates", "--hidden-dir",
+                str(spaced), str(spaced))
+    assert [(e["name"], e["visibility"]) for e in run.results] == [
+        ("h", HIDDEN), ("v", VISIBLE), ("h2", HIDDEN), ("more", HIDDEN)]
 
 
 def test_option_errors(grade, pytester):
@@ -466,6 +490,18 @@ BAD = '''
         pass
 
 
+    @pytest.mark.title(ko=3)
+    def test_no_points_bad_title():
+        pass
+
+
+    @pytest.mark.points(1)
+    @pytest.mark.exercise("1")
+    @pytest.mark.title(ko=3)
+    def test_bad_exercise_bad_title():
+        pass
+
+
     @pytest.mark.points(1.5)
     @pytest.mark.title(ko="좋은 제목")
     def test_fine():
@@ -521,6 +557,10 @@ def test_every_check_that_is_not_gradable_is_named_and_nothing_runs(grade):
         f"  {bad}test_title_two_lines: {title}(*(), **{{'ko': '한 줄\\n두 줄'}})",
         f"  {bad}test_title_number: {title}(*(), **{{'ko': 3}})",
         f"  {bad}test_title_two_languages: {title}(*(), **{{'ko': '제목', 'en': 'Title'}})",
+        # a check without points or exercise has its title looked at once these are right
+        f"  {bad}test_no_points_bad_title: no @pytest.mark.points(p) marker; every check "
+        "needs its maximum score",
+        f"  {bad}test_bad_exercise_bad_title: {exercise}('1',)",
         "  checks/test_nothing.py::test_nothing: not a test function; a check must be "
         "one",
         "  checks/test_nothing.py::test_where: no exercise: mark it @pytest.mark.exercise(n) or "
