@@ -376,13 +376,17 @@ def test_two_graders_probe_at_once(world):
 def test_the_listeners_are_their_own_and_leave_nothing_behind():
     """Oracle: the addresses are unique per probe (two at once bind without a clash) and the
     trusted side removes its folder, socket and /tmp name on exit."""
-    before = set(Path(tempfile.gettempdir()).glob("lab-probe-*"))
-    with probe._Listeners("aaaa") as a, probe._Listeners("bbbb") as b:
+    import secrets
+
+    with probe._Listeners(secrets.token_hex(8)) as a, \
+            probe._Listeners(secrets.token_hex(8)) as b:
         assert {c.kind for c in a.canaries} == {"abstract", "unix", "tcp", "udp", "tmp"}
         assert not {c.target for c in a.canaries} & {c.target for c in b.canaries}
         Path(a.tmp_name).write_text("x")
         assert a.reached_tmp() and not b.reached_tmp()
-    assert set(Path(tempfile.gettempdir()).glob("lab-probe-*")) == before
+        left = [a.folder, b.folder, Path(a.tmp_name)]
+        assert all(p.exists() for p in left)
+    assert not [p for p in left if p.exists()]
 
 
 def test_an_absent_classmate_is_no_canary(tmp_path):
