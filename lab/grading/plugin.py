@@ -198,12 +198,12 @@ def _title(item: pytest.Function, errors: list[str]) -> str | None:
     return text.strip().rstrip(".")
 
 
-def _readable_name(item: pytest.Function, errors: list[str] | None = None) -> str:
+def _readable_name(item: pytest.Function, errors: list[str]) -> str:
     """The check's title in the language in use: under ``ko`` its ``title(ko=…)`` marker, else
     (and under ``en``) the docstring's first line, else the function's name without ``test_``;
     with the parameters' id."""
-    doc = inspect.getdoc(getattr(item, "function", None))
-    korean = _title(item, [] if errors is None else errors)
+    doc = inspect.getdoc(item.function)
+    korean = _title(item, errors)
     if korean is not None and current() == "ko":
         base = korean
     elif doc and doc.strip():
@@ -593,10 +593,8 @@ def student(request: pytest.FixtureRequest, _lab_workers: _Workers):
 
 
 def _is_student_error(exc: BaseException) -> bool:
-    try:
-        from lab.grading.isolation.sandbox import StudentError
-    except ImportError:  # pragma: no cover - the sandbox is part of the lab
-        return type(exc).__name__ == "StudentError"
+    from lab.grading.isolation.sandbox import StudentError
+
     return isinstance(exc, StudentError)
 
 
@@ -663,10 +661,12 @@ def _unavailable_note(message: str, excluded: frozenset[str]) -> str | None:
     return None
 
 
-def _student_reason(exc: BaseException, excluded: frozenset[str] = frozenset()) -> str:
-    message = str(getattr(exc, "message", None) or str(exc)).strip()
+def _student_reason(exc, excluded: frozenset[str] = frozenset()) -> str:
+    """The text of a :class:`~lab.grading.isolation.sandbox.StudentError` ``exc`` for the
+    student, in the language in use."""
+    message = exc.message.strip()
     if not message:
-        return say("report.code_failed", kind=getattr(exc, "kind", "error"))
+        return say("report.code_failed", kind=exc.kind)
     text = _sandbox_text(message)
     note = _unavailable_note(message, excluded)
     return text + (f"\n{note}" if note else "")
@@ -684,7 +684,7 @@ def _error_text(excinfo: pytest.ExceptionInfo, stage: str,
     if _is_student_error(exc):
         return _student_reason(exc, excluded)
     if isinstance(exc, pytest.fail.Exception):
-        return _short(_sandbox_text(str(exc.msg if hasattr(exc, "msg") else exc)))
+        return _short(_sandbox_text(str(exc.msg)))
     return _short(say(f"report.could_not_{stage}", error=f"{excinfo.typename}: {exc}"))
 
 

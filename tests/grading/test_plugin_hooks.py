@@ -1038,9 +1038,7 @@ def test_the_reason_of_a_student_error(monkeypatch):
         say("report.code_failed", lang="en", kind="exception")
     assert plugin._student_reason(StudentError("crashed", "")) == \
         say("report.code_failed", lang="en", kind="crashed")
-    assert plugin._student_reason(RuntimeError("")) == \
-        say("report.code_failed", lang="en", kind="error")
-    assert plugin._student_reason(RuntimeError(" plain words ")) == "plain words"
+    assert plugin._student_reason(StudentError("exception", " plain words ")) == "plain words"
     failed = "importing the submission failed: ModuleNotFoundError: No module named 'mujoco'"
     assert plugin._student_reason(StudentError("import", failed)) == \
         say("report.import_failed", lang="en",
