@@ -52,7 +52,7 @@ FUNCTIONS ?= *
 MUTATION_TESTS_lab/grading/plugin.py := tests/grading/test_scoring.py
 MUTATION_TESTS_lab/grading/source.py := tests/grading/test_source.py
 MUTATION_TESTS_lab/grading/isolation/probe.py := tests/grading/test_probe.py tests/grading/test_probe_canaries.py
-MUTATION_TESTS_lab/assignment.py := tests/test_assignment.py tests/test_assignment_rules.py
+MUTATION_TESTS_lab/assignment.py := tests/test_assignment_mutation.py
 MUTATION_TESTS_lab/extract.py := tests/test_extract.py
 MUTATION_TESTS ?= $(MUTATION_TESTS_$(MODULE))
 
