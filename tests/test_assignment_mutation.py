@@ -238,7 +238,8 @@ def test_a_right_table_agrees_with_mujoco_to_1e_12(models, name):
         assert _worst(e) <= 1e-12 and e["flipped"] is False
 
 
-@pytest.mark.parametrize("variant", ["every z", "z_2", "z_4", "x_2", "x_3", "row 1", "row n"])
+@pytest.mark.parametrize("variant", ["every z", "z_2", "z_4", "x_2", "x_3", "row 1", "row n"],
+                         ids=lambda v: v.replace(" ", "_"))
 def test_the_same_frames_written_otherwise_are_accepted(spatial, variant):
     """Oracle: the lecture's link transform: the table with z_i flipped (the joint counted the
     other way: the verdict says which z it took as flipped), x_i flipped, another row 1 (B_0
@@ -267,7 +268,8 @@ def test_a_flipped_first_axis_with_the_rest_as_is():
 
 
 @pytest.mark.parametrize("axis", ["1 0 0", "0 1 0", "0.6 0.8 0", "0.9 0 0.435889894354",
-                                  "-1 0 0", "1 1 1", "0 0 -1"])
+                                  "-1 0 0", "1 1 1", "0 0 -1"],
+                         ids=lambda a: "axis_" + a.replace(" ", "_").replace(".", "p"))
 def test_any_direction_of_joint_1_is_accepted(axis):
     """Oracle: MuJoCo's axes. For joint 1 along many directions (along x, |x| = 0.9 and the
     diagonals, where a helper perpendicular to the axis could degenerate): a one-joint model's
@@ -382,31 +384,31 @@ def _mistakes():
     swap4 = t.copy()              # a_3 = 0: the student wrote d_4 as a_3 and 0 as d_4
     swap4[3, 1], swap4[3, 2] = t[3, 2], t[3, 1]
     return [
-        ("α_2 sign", _set(t, 2, 0, -H), "alpha_sign", 4,
+        ("alpha_2_sign", _set(t, 2, 0, -H), "alpha_sign", 4,
          ("assignment.alpha_sign", {"r": 2, "row": 3, "next": 3}), 3),
-        ("α_3 sign", _set(t, 3, 0, -0.7), "alpha_sign", 4,
+        ("alpha_3_sign", _set(t, 3, 0, -0.7), "alpha_sign", 4,
          ("assignment.alpha_sign", {"r": 3, "row": 4, "next": 4}), 4),
-        ("a_2 sign", _set(t, 2, 1, -0.25), "a_sign", 3, ("assignment.a_sign", {"k": 3, "prev": 2}),
+        ("a_2_sign", _set(t, 2, 1, -0.25), "a_sign", 3, ("assignment.a_sign", {"k": 3, "prev": 2}),
          3),
-        ("a_2 = 0.3", _set(t, 2, 1, 0.3), "a_off", 3,
+        ("a_2_is_0.3", _set(t, 2, 1, 0.3), "a_off", 3,
          ("assignment.a_off", {"k": 3, "prev": 2, "right": "0.25", "given": "0.3"}), 3),
-        ("a_4 = 0.13", _set(t, 4, 1, 0.13), "a_off", 5,
+        ("a_4_is_0.13", _set(t, 4, 1, 0.13), "a_off", 5,
          ("assignment.a_off", {"k": 5, "prev": 4, "right": "0.1", "given": "0.13"}), 5),
-        ("d_2 + 0.07", _add(t, 1, 2, 0.07), "d_off", 3,
+        ("d_2_plus_0.07", _add(t, 1, 2, 0.07), "d_off", 3,
          ("assignment.d_off", {"k": 3, "prev": 2, "delta": "-0.07"}), 2),
-        ("d_3 − 0.03", _add(t, 2, 2, -0.03), "d_off", 4,
+        ("d_3_minus_0.03", _add(t, 2, 2, -0.03), "d_off", 4,
          ("assignment.d_off", {"k": 4, "prev": 3, "delta": "0.03"}), 3),
-        ("a_2, d_3 swapped", swap3, "swapped_a_d", 3,
+        ("a_2_d_3_swapped", swap3, "swapped_a_d", 3,
          ("assignment.swapped_a_d", {"k": 3, "prev": 2}), 3),
-        ("a_3 = 0, d_4 swapped", swap4, "swapped_a_d", 4,
+        ("a_3_is_0_d_4_swapped", swap4, "swapped_a_d", 4,
          ("assignment.swapped_a_d", {"k": 4, "prev": 3}), 4),
-        ("θ_2 − π/2", _add(t, 1, 3, -H), "theta_offset", 3,
+        ("theta_2_minus_half_pi", _add(t, 1, 3, -H), "theta_offset", 3,
          ("assignment.theta_offset", {"k": 3, "prev": 2, "offset": "+π/2"}), 2),
-        ("θ_2 + π/2", _add(t, 1, 3, H), "theta_offset", 3,
+        ("theta_2_plus_half_pi", _add(t, 1, 3, H), "theta_offset", 3,
          ("assignment.theta_offset", {"k": 3, "prev": 2, "offset": "−π/2"}), 2),
-        ("θ_3 + π", _add(t, 2, 3, math.pi), "theta_offset", 4,
+        ("theta_3_plus_pi", _add(t, 2, 3, math.pi), "theta_offset", 4,
          ("assignment.theta_offset", {"k": 4, "prev": 3, "offset": "π"}), 3),
-        ("α_3 + 0.2", _add(t, 3, 0, 0.2), "not_parallel", 4,
+        ("alpha_3_plus_0.2", _add(t, 3, 0, 0.2), "not_parallel", 4,
          ("assignment.not_parallel", {"k": 4, "prev": 3,
                                       "angle": f"{math.degrees(0.2):.4g}"}), None),
     ]
@@ -521,8 +523,8 @@ def _keys(m) -> dict[int, np.ndarray]:
             for k in range(2, m.njnt + 1)}
 
 
-@pytest.mark.parametrize(("label", "k_wrong"), [("a_2 = 0.3", 3), ("α_1 = 0.2", 2)])
-def test_grade_table_cases_name_the_first_wrong_frame_and_the_row(spatial, label, k_wrong):
+@pytest.mark.parametrize("k_wrong", [3, 2], ids=["a_2_off", "alpha_1_off"])
+def test_grade_table_cases_name_the_first_wrong_frame_and_the_row(spatial, k_wrong):
     """Oracle: grade_table's documented rule and feedback: one case per frame B_2 … B_5 keyed
     by MuJoCo's axis line of that joint at q = 0; the frames before the first wrong one pass
     (no row shown), the first wrong one names the mistake, the frames before it and the row to
@@ -644,7 +646,7 @@ def test_numbers_of_any_real_type_are_accepted():
     ("RPR", "joint_types RPR do not match the model's joints RRR"),
     (["revolute", "revolute", "prismatic"],
      "joint_types RRP do not match the model's joints RRR"),
-])
+], ids=["letter", "word", "too_few", "too_many", "mismatch", "mismatch_words"])
 def test_bad_joint_types_name_what_was_expected(types, message):
     """Oracle: the API: joint types "R"/"P" (or "revolute"/"prismatic") per joint, matching the
     model's joints (the planar arm: RRR)."""
