@@ -24,6 +24,7 @@ Oracles:
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import mujoco
 import numpy as np
@@ -52,9 +53,10 @@ def _worst(e) -> float:
 
 # ------------------------------------------------------------------------------------ models
 
-#: A spatial RRRPR arm with general twists (not only 0, ±π/2, π) and a = 0 in row 4.
+#: A spatial RRRPR arm with general twists (not only 0, ±π/2, π: α_3 = 2.5 near π, α_4 = −1),
+#: a = 0 in row 4 (whose θ_4 = d_4 = 0.15, in rad and m).
 SPATIAL_ROWS = np.array([(0.0, 0.0, 0.0, 0.0), (-H, 0.1, 0.2, 0.3), (H, 0.25, 0.05, -0.4),
-                         (0.7, 0.0, 0.15, 0.2), (-0.5, 0.1, 0.12, 0.0)])
+                         (2.5, 0.0, 0.15, 0.15), (-1.0, 0.1, 0.12, 0.0)])
 SPATIAL_TYPES = "RRRPR"
 
 #: Three parallel joints (planar): z_1 through the origin (body at z = 0.1), z_2 0.3 m and z_3
@@ -131,6 +133,31 @@ UJOINT = """
 UJOINT_ROWS = np.array([(0.0, 0.0, 0.0, 0.0), (H, 0.0, 0.0, -H), (H, 0.0, 0.3, -H),
                         (H, 0.0, 0.0, 0.0)])
 
+#: Joint 2 tilted by only 0.3 rad from joint 1: z_1 = ẑ through the origin, z_2 along
+#: (0, sin 0.3, cos 0.3) through (0.2, 0, 0.35). By hand: their common normal is along x̂ (ẑ ×
+#: z_2 ∥ −x̂), from (0, 0, 0.35) to (0.2, 0, 0.35): a_1 = 0.2, x_1 = +x̂, and Rot_x(α_1) ẑ = z_2
+#: gives α_1 = −0.3; B_1 sits 0.35 m above joint 1's anchor (d_2, θ_2 are free: B_2 is last).
+TILTED = """
+<mujoco model="tilted">
+  <worldbody>
+    <body name="l1">
+      <joint name="j1" type="hinge" axis="0 0 1"/>
+      <geom type="sphere" size="0.05"/>
+      <body name="l2" pos="0.2 0 0.35">
+        <joint name="j2" type="hinge" axis="0 0.29552020666134 0.955336489125606"/>
+        <geom type="sphere" size="0.05"/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+TILTED_ROWS = np.array([(0.0, 0.0, 0.0, 0.0), (-0.3, 0.2, 0.0, 0.0)])
+
+#: A table whose rows 2 and 3 have the same twist and length (α_1 = α_2, a_1 = a_2): read as
+#: a standard-DH table its frame B_2 is right and B_3 the first wrong one.
+STD_ROWS = np.array([(0.0, 0.0, 0.0, 0.0), (0.6, 0.2, 0.1, 0.3), (0.6, 0.2, 0.15, -0.4),
+                     (-0.8, 0.1, 0.05, 0.2)])
+
 #: Limited and unlimited hinges and slides, for the default configurations.
 RANGES = """
 <mujoco model="ranges">
@@ -162,10 +189,13 @@ RANGES = """
 """
 
 
+def _chain(rows, types) -> Chain:
+    return Chain([DHRow(alpha=a, a=b, d=c, theta=t, joint="revolute" if j == "R" else "prismatic")
+                  for (a, b, c, t), j in zip(rows, types, strict=True)])
+
+
 def _spatial_xml() -> str:
-    return mjcf_from_chain(Chain([
-        DHRow(alpha=a, a=b, d=c, theta=t, joint="revolute" if j == "R" else "prismatic")
-        for (a, b, c, t), j in zip(SPATIAL_ROWS, SPATIAL_TYPES, strict=True)]))
+    return mjcf_from_chain(_chain(SPATIAL_ROWS, SPATIAL_TYPES))
 
 
 @pytest.fixture(scope="module")
@@ -173,14 +203,19 @@ def models():
     """Every model of this file, loaded once: name → (MjModel, its right table)."""
     out = {name: (mujoco.MjModel.from_xml_string(xml), rows) for name, xml, rows in [
         ("planar", PLANAR, PLANAR_ROWS), ("x_first", X_FIRST, X_FIRST_ROWS),
-        ("ujoint", UJOINT, UJOINT_ROWS)]}
+        ("ujoint", UJOINT, UJOINT_ROWS), ("tilted", TILTED, TILTED_ROWS)]}
     out["spatial"] = (mujoco.MjModel.from_xml_string(_spatial_xml()), SPATIAL_ROWS)
+    out["std"] = (mujoco.MjModel.from_xml_string(mjcf_from_chain(_chain(STD_ROWS, "RRRR"))),
+                  STD_ROWS)
     return out
 
 
 @pytest.fixture(scope="module")
 def spatial(models):
     return models["spatial"][0]
+
+
+SPATIAL_XML = _spatial_xml()
 
 
 def _same_row(row, expected, atol=1e-9):
@@ -224,7 +259,7 @@ def _flip_x(t, i):
 
 
 # ------------------------------------------------------------------------------ right tables
-@pytest.mark.parametrize("name", ["planar", "x_first", "ujoint", "spatial"])
+@pytest.mark.parametrize("name", ["planar", "x_first", "ujoint", "tilted", "spatial"])
 def test_a_right_table_agrees_with_mujoco_to_1e_12(models, name):
     """Oracle: MuJoCo's axes and link poses, and the tables derived by hand (or the table the
     model was built from): the verdict is ok and every frame is within 1e-12 of its axis and
@@ -250,7 +285,7 @@ def test_the_same_frames_written_otherwise_are_accepted(spatial, variant):
     table = {"every z": np.column_stack([t[:, :2], -t[:, 2:]]), "z_2": _flip_z(t, 1),
              "z_4": _flip_z(t, 3), "x_2": _flip_x(t, 1), "x_3": _flip_x(t, 2),
              "row 1": np.vstack([(0.4, -0.3, 0.25, 1.1), t[1:]]),
-             "row n": np.vstack([t[:4], (-0.5, 0.1, -0.3, 2.0)])}[variant]
+             "row n": np.vstack([t[:4], (-1.0, 0.1, -0.3, 2.0)])}[variant]
     verdict = check_table(spatial, table)
     assert verdict.ok, verdict
     assert [e["flipped"] for e in verdict.errors] == flipped
@@ -268,7 +303,7 @@ def test_a_flipped_first_axis_with_the_rest_as_is():
 
 
 @pytest.mark.parametrize("axis", ["1 0 0", "0 1 0", "0.6 0.8 0", "0.9 0 0.435889894354",
-                                  "-1 0 0", "1 1 1", "0 0 -1"],
+                                  "-1 0 0", "1 1 1", "0 0 -1", "1 1 0", "1 0 1"],
                          ids=lambda a: "axis_" + a.replace(" ", "_").replace(".", "p"))
 def test_any_direction_of_joint_1_is_accepted(axis):
     """Oracle: MuJoCo's axes. For joint 1 along many directions (along x, |x| = 0.9 and the
@@ -372,22 +407,30 @@ def test_grade_table_seed_is_check_tables():
     verdict = grade_table(_Student(table), Cases(), "f", PLANAR, seed=3)
     assert verdict == check_table(PLANAR, table, seed=3, tol=1e-6)
     assert verdict.errors != check_table(PLANAR, table, tol=1e-6).errors
+    # check_table's default seed is 0 (its signature), as grade_table's
+    assert check_table(PLANAR, table).errors == check_table(PLANAR, table, seed=0).errors
+    assert check_table(PLANAR, table).errors != check_table(PLANAR, table, seed=1).errors
 
 
 # ------------------------------------------------------------------------------ the mistakes
 def _mistakes():
-    """(label, wrong table, mistake, first wrong frame, (catalog key, fields), expected row)
-    on SPATIAL (rows 0-based in the code, 1-based in the messages)."""
+    """(label, wrong table, mistake, first wrong frame, (catalog key, fields), the row to fix
+    (1-based) or (that row, its corrected values) or None) on SPATIAL (rows 0-based in the code,
+    1-based in the messages). A row number alone: the corrected row is SPATIAL's own."""
     t = SPATIAL_ROWS
     swap3 = t.copy()
     swap3[2, 1], swap3[2, 2] = t[2, 2], t[2, 1]
     swap4 = t.copy()              # a_3 = 0: the student wrote d_4 as a_3 and 0 as d_4
     swap4[3, 1], swap4[3, 2] = t[3, 2], t[3, 1]
+    swap5 = t.copy()              # the last row: a_4, d_5 swapped, and θ_5 (free) = 0.12
+    swap5[4, 1:] = (0.12, 0.1, 0.12)
     return [
         ("alpha_2_sign", _set(t, 2, 0, -H), "alpha_sign", 4,
          ("assignment.alpha_sign", {"r": 2, "row": 3, "next": 3}), 3),
-        ("alpha_3_sign", _set(t, 3, 0, -0.7), "alpha_sign", 4,
+        ("alpha_3_sign", _set(t, 3, 0, -2.5), "alpha_sign", 4,
          ("assignment.alpha_sign", {"r": 3, "row": 4, "next": 4}), 4),
+        ("alpha_4_sign", _set(t, 4, 0, 1.0), "alpha_sign", 5,
+         ("assignment.alpha_sign", {"r": 4, "row": 5, "next": 5}), 5),
         ("a_2_sign", _set(t, 2, 1, -0.25), "a_sign", 3, ("assignment.a_sign", {"k": 3, "prev": 2}),
          3),
         ("a_2_is_0.3", _set(t, 2, 1, 0.3), "a_off", 3,
@@ -402,6 +445,8 @@ def _mistakes():
          ("assignment.swapped_a_d", {"k": 3, "prev": 2}), 3),
         ("a_3_is_0_d_4_swapped", swap4, "swapped_a_d", 4,
          ("assignment.swapped_a_d", {"k": 4, "prev": 3}), 4),
+        ("a_4_d_5_swapped", swap5, "swapped_a_d", 5,
+         ("assignment.swapped_a_d", {"k": 5, "prev": 4}), (5, (-1.0, 0.1, 0.12, 0.12))),
         ("theta_2_minus_half_pi", _add(t, 1, 3, -H), "theta_offset", 3,
          ("assignment.theta_offset", {"k": 3, "prev": 2, "offset": "+π/2"}), 2),
         ("theta_2_plus_half_pi", _add(t, 1, 3, H), "theta_offset", 3,
@@ -429,9 +474,13 @@ def test_each_mistake_is_diagnosed_with_its_row(spatial, case):
     if row is None:
         assert verdict.expected_row is None
     else:
+        row, values = (row, SPATIAL_ROWS[row - 1]) if isinstance(row, int) else row
         r, fixed = verdict.expected_row
         assert r == row and isinstance(fixed, tuple) and all(type(x) is float for x in fixed)
-        assert _same_row(fixed, SPATIAL_ROWS[row - 1]), fixed
+        assert _same_row(fixed, values), fixed
+        corrected = np.array(table, dtype=float)
+        corrected[r - 1] = fixed
+        assert check_table(spatial, corrected).ok
 
 
 def test_not_parallel_reports_the_angle_between_the_axes(spatial):
@@ -441,18 +490,18 @@ def test_not_parallel_reports_the_angle_between_the_axes(spatial):
     assert verdict.errors[3]["direction"] == pytest.approx(0.2, abs=1e-9)
 
 
-def test_a_standard_dh_table_is_named_as_one(spatial):
+def test_a_standard_dh_table_is_named_as_one(models):
     """Oracle: lab.dh's conversion (the lecture's regrouping): the robot's standard-DH rows
     written as if they were modified ones are diagnosed as a standard-DH table, with no one
-    row to fix."""
-    chain = Chain([DHRow(alpha=a, a=b, d=c, theta=t, joint="revolute" if j == "R" else
-                         "prismatic") for (a, b, c, t), j in zip(SPATIAL_ROWS, SPATIAL_TYPES,
-                                                                 strict=True)])
-    std = np.array([(r.alpha, r.a, r.d, r.theta) for r in chain.to_standard().rows])
-    verdict = check_table(spatial, std)
-    assert (verdict.ok, verdict.mistake, verdict.expected_row) == (False, "standard_dh", None)
-    k = verdict.frame
-    assert verdict.reason == say("assignment.standard_dh", k=k, prev=k - 1)
+    row to fix. For STD_ROWS (α_1 = α_2, a_1 = a_2) B_2 is right and B_3 is the first wrong
+    frame, which only the whole conversion (d_2 and θ_2 included) puts right."""
+    m, rows = models["std"]
+    std = np.array([(r.alpha, r.a, r.d, r.theta)
+                    for r in _chain(rows, "RRRR").to_standard().rows])
+    verdict = check_table(m, std)
+    assert (verdict.ok, verdict.frame, verdict.mistake) == (False, 3, "standard_dh")
+    assert verdict.expected_row is None
+    assert verdict.reason == say("assignment.standard_dh", k=3, prev=2)
 
 
 def test_a_parallel_axis_off_sideways_is_a_parallel_offset():
@@ -499,9 +548,77 @@ def test_a_mistake_shows_at_the_configurations_given(spatial):
     q = np.array([[0.0] * 5, [0.3, -0.5, 1.0, 0.1, -2.0]])
     assert check_table(spatial, SPATIAL_ROWS, configurations=q).ok
     assert check_table(spatial, SPATIAL_ROWS, configurations=q.tolist()).ok
+    fractions = [[Fraction(0)] * 5, [Fraction(3, 10), Fraction(-1, 2), 1, Fraction(1, 10), -2]]
+    assert check_table(spatial, SPATIAL_ROWS, configurations=fractions).ok
     for configurations in (q, q[:1]):
         verdict = check_table(spatial, _add(SPATIAL_ROWS, 2, 3, H), configurations=configurations)
         assert (verdict.ok, verdict.frame) == (False, 4)
+
+
+def test_of_two_mistakes_the_first_is_named():
+    """Oracle: the module's rule (the first correction that puts the first wrong frame right
+    names the mistake): a_2 = 0.3 and a_4 = 0.13 together: B_3 is the first wrong frame, the
+    mistake a_2's (row 3 back to SPATIAL's); with that row fixed, B_5 is, for a_4."""
+    table = _set(_set(SPATIAL_ROWS, 2, 1, 0.3), 4, 1, 0.13)
+    verdict = check_table(SPATIAL_XML, table)
+    assert (verdict.frame, verdict.mistake) == (3, "a_off")
+    assert verdict.reason == say("assignment.a_off", k=3, prev=2, right="0.25", given="0.3")
+    r, row = verdict.expected_row
+    assert r == 3 and _same_row(row, SPATIAL_ROWS[2])
+    table[r - 1] = row
+    after = check_table(SPATIAL_XML, table)
+    assert (after.frame, after.mistake, after.expected_row[0]) == (5, "a_off", 5)
+
+
+def test_a_flipped_axis_that_meets_z_1_is_found():
+    """Oracle: the lecture's link transform: in X_FIRST z_2 meets z_1, so frame B_2 alone fits
+    either sense of z_2 (turned about z_1); with z_2 flipped in the table (α_1 + π, α_2 + π,
+    −d_2, −θ_2) only the flipped sense also puts z_3 on its axis: accepted, z_2 flipped."""
+    verdict = check_table(X_FIRST, _flip_z(X_FIRST_ROWS, 1))
+    assert verdict.ok, verdict
+    flipped = [e["flipped"] for e in verdict.errors]
+    assert flipped[0] == flipped[2] != flipped[1]
+    assert max(_worst(e) for e in verdict.errors) <= 1e-12
+
+
+def test_a_slightly_tilted_axis_and_the_sign_of_its_twist():
+    """Oracle: the TILTED table derived by hand (joint 2 only 0.3 rad from joint 1, B_1 0.35 m
+    above joint 1's anchor): right to 1e-12; with α_1 = +0.3 the twist has the wrong sign (α_1 is
+    not ±π/2, so its sign is not free): B_2 is wrong, the reason says so, row 2 is given back."""
+    verdict = check_table(TILTED, TILTED_ROWS)
+    assert verdict.ok and max(_worst(e) for e in verdict.errors) <= 1e-12
+    wrong = check_table(TILTED, _set(TILTED_ROWS, 1, 0, 0.3))
+    assert (wrong.ok, wrong.frame, wrong.mistake) == (False, 2, "alpha_sign")
+    assert wrong.reason == say("assignment.alpha_sign", r=1, row=2, next=2)
+    assert wrong.expected_row[0] == 2 and _same_row(wrong.expected_row[1], TILTED_ROWS[1])
+    assert _worst(wrong.errors[1]) > 1e-3
+
+
+@pytest.mark.parametrize(("model", "rows", "row", "value", "right", "mistake"), [
+    ("planar", PLANAR_ROWS, 2, -0.25, 0.25, "a_sign"),
+    ("ujoint", UJOINT_ROWS, 3, 0.2, 0.0, "a_off"),
+    ("x_first", X_FIRST_ROWS, 2, -0.05, -0.25, "a_off"),
+], ids=["planar_a_2_sign", "ujoint_a_3_not_0", "x_first_a_2_negative"])
+def test_a_wrong_length_on_the_hand_derived_robots(model, rows, row, value, right, mistake):
+    """Oracle: the tables derived by hand: a_k changed in row k+1 (d_{k+1} = 0 in each) moves
+    z_{k+1} parallel to its axis by the change (a is along x_k, ⟂ to both axes): that frame is
+    the first wrong one, that far from the right a, and the mistake is named with it. In
+    X_FIRST z_2 meets z_1 at a right angle, so turning the arm by π about joint 1 (B_0 is
+    free) makes a_2 = −0.25 right too: the nearer of ±0.25 to the −0.05 given is named."""
+    xml = {"planar": PLANAR, "ujoint": UJOINT, "x_first": X_FIRST}[model]
+    verdict = check_table(xml, _set(rows, row, 1, value))
+    assert (verdict.ok, verdict.frame, verdict.mistake) == (False, row + 1, mistake)
+    k = row + 1
+    fields = {"k": k, "prev": k - 1}
+    if mistake == "a_off":
+        fields.update(right=_num(right), given=_num(value))
+    assert verdict.reason == say(f"assignment.{mistake}", **fields)
+    e = verdict.errors[row]
+    assert e["position"] == pytest.approx(abs(value - right), abs=1e-12)
+    assert e["direction"] <= 1e-12
+    assert verdict.expected_row[0] == k
+    assert _same_row(verdict.expected_row[1], _set(rows, row, 1, right)[row])
+    assert check_table(xml, _set(rows, row, 1, right)).ok
 
 
 # ------------------------------------------------------------------------------ grade_table
@@ -790,7 +907,7 @@ def test_the_numbers_in_the_feedback():
     assert _num(0.123456789) == "0.123457"
     assert _num(-0.07) == "-0.07"
     assert _num(3e-13) == "0" and _num(-3e-13) == "0" and _num(-0.0) == "0"
-    assert _num(2e-12) == "2e-12" and _num(np.float32(0.25)) == "0.25"
+    assert _num(2e-12) == "2e-12" and _num(1e-12) == "1e-12" and _num(np.float32(0.25)) == "0.25"
     assert _num(1.5) == "1.5"
     assert _row_text([0.0, 0.25, -1e-14, math.pi]) == "(0, 0.25, 0, 3.14159)"
     assert _row_text(np.array([1.0])) == "(1)"
