@@ -131,7 +131,18 @@ UJOINT = """
 </mujoco>
 """
 UJOINT_ROWS = np.array([(0.0, 0.0, 0.0, 0.0), (H, 0.0, 0.0, -H), (H, 0.0, 0.3, -H),
-                        (H, 0.0, 0.0, 0.0)])
+                        (H, 0.0, 0.0, 0.5)])          # θ_4 is free (B_4 is the last frame)
+
+#: X_FIRST with joint 3 on world x too, through (0.6, 0, 0.1): z_2 and z_3 both meet z_1 at a
+#: right angle, so turning the arm by π about joint 1 maps both onto themselves. By hand: as in
+#: X_FIRST α_1 = +π/2, x_1 = −ŷ; x_2 points from axis 2 to axis 3, +x̂, which is x_1 turned by
+#: θ_2 = +π/2 about ẑ; a_2 = 0.3.
+X_LINE = X_FIRST.replace('<body name="l3" pos="0 0.25 0">', '<body name="l3" pos="0.3 0 0">')
+X_LINE_ROWS = np.array([(0.0, 0.0, 0.0, 0.0), (H, 0.0, 0.0, H), (0.0, 0.3, 0.0, 0.0)])
+
+#: PLANAR with links of 0.5 m and 1 m, written with x_2 flipped (θ_2 = π, so a_2 = −1).
+LONG = PLANAR.replace('pos="0.3 0 0"', 'pos="0.5 0 0"').replace('pos="0.25 0 0"', 'pos="1 0 0"')
+LONG_ROWS = np.array([(0.0, 0.0, 0.0, 0.0), (0.0, 0.5, 0.0, math.pi), (0.0, -1.0, 0.0, math.pi)])
 
 #: Joint 2 tilted by only 0.3 rad from joint 1: z_1 = ẑ through the origin, z_2 along
 #: (0, sin 0.3, cos 0.3) through (0.2, 0, 0.35). By hand: their common normal is along x̂ (ẑ ×
@@ -203,7 +214,8 @@ def models():
     """Every model of this file, loaded once: name → (MjModel, its right table)."""
     out = {name: (mujoco.MjModel.from_xml_string(xml), rows) for name, xml, rows in [
         ("planar", PLANAR, PLANAR_ROWS), ("x_first", X_FIRST, X_FIRST_ROWS),
-        ("ujoint", UJOINT, UJOINT_ROWS), ("tilted", TILTED, TILTED_ROWS)]}
+        ("ujoint", UJOINT, UJOINT_ROWS), ("tilted", TILTED, TILTED_ROWS),
+        ("x_line", X_LINE, X_LINE_ROWS), ("long", LONG, LONG_ROWS)]}
     out["spatial"] = (mujoco.MjModel.from_xml_string(_spatial_xml()), SPATIAL_ROWS)
     out["std"] = (mujoco.MjModel.from_xml_string(mjcf_from_chain(_chain(STD_ROWS, "RRRR"))),
                   STD_ROWS)
@@ -259,11 +271,14 @@ def _flip_x(t, i):
 
 
 # ------------------------------------------------------------------------------ right tables
-@pytest.mark.parametrize("name", ["planar", "x_first", "ujoint", "tilted", "spatial"])
+@pytest.mark.parametrize("name", ["planar", "x_first", "x_line", "long", "ujoint", "tilted",
+                                  "spatial"])
 def test_a_right_table_agrees_with_mujoco_to_1e_12(models, name):
     """Oracle: MuJoCo's axes and link poses, and the tables derived by hand (or the table the
     model was built from): the verdict is ok and every frame is within 1e-12 of its axis and
-    rigid to 1e-12; no z is flipped."""
+    rigid to 1e-12; no z is flipped. (In X_LINE the arm turned by π about joint 1 fits the
+    table too, with z_2 and z_3 flipped: of the two readings the joints' own senses are
+    reported.)"""
     m, rows = models[name]
     verdict = check_table(m, rows)
     assert verdict == Verdict(True, None, "", None, verdict.errors, None)
@@ -543,11 +558,18 @@ def test_x_first_robot_mistake_is_found_with_its_row():
 
 
 def test_a_mistake_shows_at_the_configurations_given(spatial):
-    """Oracle: MuJoCo's axes at the configurations given: the right table is right at them,
-    θ_3 + π/2 is wrong (z_4 off) at q = 0 alone as well as at moved joints."""
+    """Oracle: MuJoCo's axes at the configurations given (any real numbers: Fractions too): the
+    right table is right at them, θ_3 + π/2 is wrong (z_4 off) at q = 0 alone as well as at
+    moved joints; the errors are over the configurations given (the rigidity: the change of a
+    frame in its link between them, 0 for one configuration)."""
     q = np.array([[0.0] * 5, [0.3, -0.5, 1.0, 0.1, -2.0]])
     assert check_table(spatial, SPATIAL_ROWS, configurations=q).ok
     assert check_table(spatial, SPATIAL_ROWS, configurations=q.tolist()).ok
+    # one configuration: nothing moves, so no frame can change in its link (rigidity 0), while
+    # the default ones show B_3 of a_2 = 0.3 turning about the wrong line
+    wrong = _set(PLANAR_ROWS, 2, 1, 0.3)
+    assert check_table(PLANAR, wrong, configurations=[[0.0, 0.0, 0.0]]).errors[2]["rigidity"] == 0
+    assert check_table(PLANAR, wrong).errors[2]["rigidity"] > 1e-3
     fractions = [[Fraction(0)] * 5, [Fraction(3, 10), Fraction(-1, 2), 1, Fraction(1, 10), -2]]
     assert check_table(spatial, SPATIAL_ROWS, configurations=fractions).ok
     for configurations in (q, q[:1]):
@@ -576,8 +598,7 @@ def test_a_flipped_axis_that_meets_z_1_is_found():
     −d_2, −θ_2) only the flipped sense also puts z_3 on its axis: accepted, z_2 flipped."""
     verdict = check_table(X_FIRST, _flip_z(X_FIRST_ROWS, 1))
     assert verdict.ok, verdict
-    flipped = [e["flipped"] for e in verdict.errors]
-    assert flipped[0] == flipped[2] != flipped[1]
+    assert [e["flipped"] for e in verdict.errors] == [False, True, False]   # z_1 as its joint's
     assert max(_worst(e) for e in verdict.errors) <= 1e-12
 
 
@@ -598,14 +619,15 @@ def test_a_slightly_tilted_axis_and_the_sign_of_its_twist():
     ("planar", PLANAR_ROWS, 2, -0.25, 0.25, "a_sign"),
     ("ujoint", UJOINT_ROWS, 3, 0.2, 0.0, "a_off"),
     ("x_first", X_FIRST_ROWS, 2, -0.05, -0.25, "a_off"),
-], ids=["planar_a_2_sign", "ujoint_a_3_not_0", "x_first_a_2_negative"])
+    ("long", LONG_ROWS, 2, 1.0, -1.0, "a_sign"),
+], ids=["planar_a_2_sign", "ujoint_a_3_not_0", "x_first_a_2_negative", "long_a_2_sign"])
 def test_a_wrong_length_on_the_hand_derived_robots(model, rows, row, value, right, mistake):
     """Oracle: the tables derived by hand: a_k changed in row k+1 (d_{k+1} = 0 in each) moves
     z_{k+1} parallel to its axis by the change (a is along x_k, ⟂ to both axes): that frame is
     the first wrong one, that far from the right a, and the mistake is named with it. In
     X_FIRST z_2 meets z_1 at a right angle, so turning the arm by π about joint 1 (B_0 is
     free) makes a_2 = −0.25 right too: the nearer of ±0.25 to the −0.05 given is named."""
-    xml = {"planar": PLANAR, "ujoint": UJOINT, "x_first": X_FIRST}[model]
+    xml = {"planar": PLANAR, "ujoint": UJOINT, "x_first": X_FIRST, "long": LONG}[model]
     verdict = check_table(xml, _set(rows, row, 1, value))
     assert (verdict.ok, verdict.frame, verdict.mistake) == (False, row + 1, mistake)
     k = row + 1
