@@ -29,6 +29,12 @@ from fractions import Fraction
 import mujoco
 import numpy as np
 import pytest
+from test_assignment_rules import (  # this folder is on sys.path (rootdir-less import)
+    BESIDE,
+    BRANCHED,
+    X_AXIS_ROBOT,
+    X_AXIS_TABLE,
+)
 
 from lab.assignment import Verdict, _load, _Mujoco, _num, _row_text, check_table, grade_table
 from lab.dh import Chain, DHRow
@@ -82,29 +88,9 @@ PLANAR = """
 """
 PLANAR_ROWS = np.array([(0.0, 0.0, 0.0, 0.0), (0.0, 0.3, 0.0, 0.0), (0.0, 0.25, 0.0, 0.0)])
 
-#: Joint 1 along world x, through (0, 0, 0.1); joint 2 along world z through (0.3, 0, 0.1);
-#: joint 3 along z through (0.3, 0.25, 0.1). By the lecture's rules: z_1 = x̂ and z_2 = ẑ meet
-#: at (0.3, 0, 0.1), so a_1 = 0, x_1 = z_1 × z_2 = −ŷ and α_1 = +π/2 (x̂ turned about −ŷ is ẑ);
-#: x_2 points from axis 2 to axis 3, +ŷ at q = 0, which is x_1 turned by θ_2 = π; a_2 = 0.25.
-X_FIRST = """
-<mujoco model="x_first">
-  <worldbody>
-    <body name="l1" pos="0 0 0.1">
-      <joint name="j1" type="hinge" axis="1 0 0"/>
-      <geom type="capsule" size="0.02" fromto="0 0 0 0.3 0 0"/>
-      <body name="l2" pos="0.3 0 0">
-        <joint name="j2" type="hinge" axis="0 0 1"/>
-        <geom type="capsule" size="0.02" fromto="0 0 0 0 0.25 0"/>
-        <body name="l3" pos="0 0.25 0">
-          <joint name="j3" type="hinge" axis="0 0 1"/>
-          <geom type="sphere" size="0.02"/>
-        </body>
-      </body>
-    </body>
-  </worldbody>
-</mujoco>
-"""
-X_FIRST_ROWS = np.array([(0.0, 0.0, 0.0, 0.0), (H, 0.0, 0.0, math.pi), (0.0, 0.25, 0.0, 0.0)])
+#: Joint 1 along world x (X_AXIS_ROBOT, its table derived by hand in test_assignment_rules).
+X_FIRST = X_AXIS_ROBOT
+X_FIRST_ROWS = np.array(X_AXIS_TABLE)
 
 #: Joints 2 (about ŷ) and 3 (about x̂) on ONE body, at (0, 0, 0.2): a universal joint; joint 4
 #: about ẑ through (0.3, 0, 0.2). By hand: z_1 = ẑ meets z_2 = ŷ: a_1 = 0, x_1 = ẑ × ŷ = −x̂,
@@ -813,48 +799,6 @@ def test_configurations_must_be_finite(spatial, bad):
     with pytest.raises(ValueError) as info:
         check_table(spatial, SPATIAL_ROWS, configurations=q)
     assert str(info.value) == "configurations must be finite, of shape (N, 5); got shape (2, 5)"
-
-
-BRANCHED = """
-<mujoco model="branched">
-  <worldbody>
-    <body name="base">
-      <joint name="j1" type="hinge" axis="0 0 1"/>
-      <geom type="sphere" size="0.05"/>
-      <body name="left" pos="0.2 0 0">
-        <joint name="j2" type="hinge" axis="0 0 1"/>
-        <geom type="sphere" size="0.05"/>
-      </body>
-      <body name="right" pos="-0.2 0 0">
-        <joint name="j3" type="hinge" axis="0 0 1"/>
-        <geom type="sphere" size="0.05"/>
-      </body>
-    </body>
-  </worldbody>
-</mujoco>
-"""
-
-#: A static body first, then a two-joint arm, then a third joint on a body of its own beside
-#: them (a second branch from the world).
-BESIDE = """
-<mujoco model="beside">
-  <worldbody>
-    <body name="table"><geom type="box" size="0.2 0.2 0.01"/></body>
-    <body name="l1" pos="0 0 0.1">
-      <joint name="j1" type="hinge" axis="0 0 1"/>
-      <geom type="sphere" size="0.05"/>
-      <body name="l2" pos="0.2 0 0">
-        <joint name="j2" type="hinge" axis="0 0 1"/>
-        <geom type="sphere" size="0.05"/>
-      </body>
-    </body>
-    <body name="other" pos="1 0 0">
-      <joint name="j3" type="hinge" axis="0 0 1"/>
-      <geom type="sphere" size="0.05"/>
-    </body>
-  </worldbody>
-</mujoco>
-"""
 
 
 @pytest.mark.parametrize("xml", [BRANCHED, BESIDE], ids=["two-branches", "beside-the-arm"])
