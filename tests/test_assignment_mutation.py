@@ -695,6 +695,22 @@ def test_grade_table_a_right_table_passes_every_case(spatial):
         assert fields["tol"] == 1e-8
 
 
+def test_grade_table_feedback_depends_on_the_numbers_not_their_type():
+    """Oracle: the API (rows of real numbers) and the documented feedback: the same wrong table
+    as floats, as ints and Fractions, or as a NumPy array gets the same official feedback, the
+    row to fix shown as the numbers it holds."""
+    table = _set(PLANAR_ROWS, 2, 1, 1.0)
+    feedback = []
+    ints = [[int(x) if x.is_integer() else x for x in row] for row in table]
+    fractions = [[Fraction(x).limit_denominator(1000) for x in row] for row in table]
+    for answer in (table.tolist(), ints, fractions, table):
+        cases = Cases()
+        grade_table(_Student(answer), cases, "f", PLANAR)
+        feedback.append(cases.feedback())
+    assert "(0, 1, 0, 0)" in feedback[0] and "Fraction" not in feedback[2]
+    assert feedback == [feedback[0]] * 4
+
+
 @pytest.mark.parametrize("answer", [SPATIAL_ROWS[:4].tolist(), 5, [[0, 0, 0]] * 5])
 def test_grade_table_an_unusable_answer_fails_every_case(spatial, answer):
     """Oracle: grade_table's documented behaviour for a table that cannot be checked: no
