@@ -623,7 +623,8 @@ def test_a_wrong_length_on_the_hand_derived_robots(model, rows, row, value, righ
     assert verdict.reason == say(f"assignment.{mistake}", **fields)
     e = verdict.errors[row]
     assert e["position"] == pytest.approx(abs(value - right), abs=1e-12)
-    assert e["direction"] <= 1e-12
+    if model != "long":   # LONG: its rigidity error (4) is the largest whichever sense of z_1
+        assert e["direction"] <= 1e-12      # is taken, so which one is reported is not fixed
     assert verdict.expected_row[0] == k
     assert _same_row(verdict.expected_row[1], _set(rows, row, 1, right)[row])
     assert check_table(xml, _set(rows, row, 1, right)).ok
