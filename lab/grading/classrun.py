@@ -338,7 +338,7 @@ def class_rows(target, jobs: int, json_path, csv_path, lang: str, *, similarity_
          *(("the feedback folder", p, True) for p in ([feedback] if feedback else [])),
          *(("the class report", p, False) for p in ([class_html] if class_html else []))],
         paths)
-    similarity = grader._similarity_module(required=bool(html))
+    similarity = _similarity_module(required=bool(html))
     done = {name: r for name, r in (_read_progress(csv_path) if resume else {}).items()
             if sorted(r.exercises or ()) == exercises}  # another assignment's: graded again
     per_student = [out / f"{_file_name(e.name)}{suffix}" for e in entries
@@ -422,7 +422,7 @@ def _compare(similarity, rows: list[ClassRow], exercises, html: Sequence[Path]
 
     graded = [row for row in rows if row.result is not None]
     keys = _similarity_keys(graded)
-    sources, matches = grader._find_copies(similarity, [row.result for row in graded], keys,
+    sources, matches = _find_copies(similarity, [row.result for row in graded], keys,
                                            exercises)
     by_name = {row.name: key for row, key in zip(graded, keys, strict=True)}
     out = [replace(row, result=replace(row.result, similarity=matches.get(by_name[row.name]),
@@ -474,3 +474,29 @@ def summary(rows: Sequence[ClassRow], seconds: float, jobs: int) -> str:
                      + (f" ({note})" if note else ""))
     sandbox = _isolation_lines(graded[0]) if graded else []
     return "\n".join([head + ".", *sandbox, *lines])
+
+
+def _similarity_module(required: bool):
+    """:mod:`lab.grading.similarity` when it can run here (it needs copydetect, of the
+    instructor's extra), else None; ``required`` (``--similarity-report``): a ValueError
+    saying what to install instead of None."""
+    import importlib
+
+    try:
+        importlib.import_module("copydetect")
+        similarity = importlib.import_module("lab.grading.similarity")
+    except ModuleNotFoundError as exc:
+        if required:
+            raise ValueError(f"--similarity-report needs the Python package {exc.name!r} (the "
+                             f"lab's instructor extra: pip install 'kinematics-lab[instructor]')"
+                             ) from None
+        return None
+    return similarity
+
+
+def _find_copies(similarity, results: Sequence, keys: Sequence[str], exercises
+                 ) -> tuple[dict[str, str], dict]:
+    """({key: graded source} of the results that have one, find_copies' matches of them)."""
+    sources = {key: r.source for key, r in zip(keys, results, strict=True)
+               if r.error is None and r.source}
+    return sources, similarity.find_copies(sources, exercises=sorted(set(exercises)))

@@ -916,32 +916,6 @@ def _check_outputs(outputs: Sequence[tuple[str, Path, bool]], submissions: Seque
                 errno.EACCES, os.strerror(errno.EACCES), str(parent)), out))
 
 
-def _similarity_module(required: bool):
-    """:mod:`lab.grading.similarity` when it can run here (it needs copydetect, of the
-    instructor's extra), else None; ``required`` (``--similarity-report``): a ValueError
-    saying what to install instead of None."""
-    import importlib
-
-    try:
-        importlib.import_module("copydetect")
-        similarity = importlib.import_module("lab.grading.similarity")
-    except ModuleNotFoundError as exc:
-        if required:
-            raise ValueError(f"--similarity-report needs the Python package {exc.name!r} (the "
-                             f"lab's instructor extra: pip install 'kinematics-lab[instructor]')"
-                             ) from None
-        return None
-    return similarity
-
-
-def _find_copies(similarity, results: Sequence[GradeResult], keys: Sequence[str],
-                 exercises) -> tuple[dict[str, str], dict]:
-    """({key: graded source} of the results that have one, find_copies' matches of them)."""
-    sources = {key: r.source for key, r in zip(keys, results, strict=True)
-               if r.error is None and r.source}
-    return sources, similarity.find_copies(sources, exercises=sorted(set(exercises)))
-
-
 def _grade_and_write(submission, jobs: int, json_path, csv_path, lang: str,
                      similarity_report=None, feedback_dir=None, report_path=None,
                      resume: bool = False, **options) -> tuple[str, bool]:
