@@ -65,7 +65,7 @@ def _flip_every_z(t):
 
 def _flip_x(t, i):
     """B_i → B_i Rot_z(π) (x_i, y_i flipped): θ_i + π; row i+1: −α_i, −a_i, θ_{i+1} + π."""
-    t = t.copy()
+    t = np.array(t, dtype=float)
     t[i, 3] += math.pi
     t[i + 1, 0] *= -1
     t[i + 1, 1] *= -1
@@ -74,7 +74,7 @@ def _flip_x(t, i):
 
 
 def _set(t, i, col, value):
-    t = t.copy()
+    t = np.array(t, dtype=float)
     t[i, col] = value
     return t
 

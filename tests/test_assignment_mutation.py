@@ -29,6 +29,7 @@ from fractions import Fraction
 import mujoco
 import numpy as np
 import pytest
+from test_assignment import _flip_x, _set  # the table edits both files make
 from test_assignment_rules import (  # this folder is on sys.path (rootdir-less import)
     BESIDE,
     BRANCHED,
@@ -41,6 +42,7 @@ from lab.dh import Chain, DHRow
 from lab.grading.plugin import Cases
 from lab.locale import say, use
 from lab.mjcf import mjcf_from_chain
+from lab.rotations import wrap_angle
 
 H = math.pi / 2
 ERR = ("position", "direction", "rigidity")
@@ -191,8 +193,7 @@ def _chain(rows, types) -> Chain:
                   for (a, b, c, t), j in zip(rows, types, strict=True)])
 
 
-def _spatial_xml() -> str:
-    return mjcf_from_chain(_chain(SPATIAL_ROWS, SPATIAL_TYPES))
+SPATIAL_XML = mjcf_from_chain(_chain(SPATIAL_ROWS, SPATIAL_TYPES))
 
 
 @pytest.fixture(scope="module")
@@ -202,7 +203,7 @@ def models():
         ("planar", PLANAR, PLANAR_ROWS), ("x_first", X_FIRST, X_FIRST_ROWS),
         ("ujoint", UJOINT, UJOINT_ROWS), ("tilted", TILTED, TILTED_ROWS),
         ("x_line", X_LINE, X_LINE_ROWS), ("long", LONG, LONG_ROWS)]}
-    out["spatial"] = (mujoco.MjModel.from_xml_string(_spatial_xml()), SPATIAL_ROWS)
+    out["spatial"] = (mujoco.MjModel.from_xml_string(SPATIAL_XML), SPATIAL_ROWS)
     out["std"] = (mujoco.MjModel.from_xml_string(mjcf_from_chain(_chain(STD_ROWS, "RRRR"))),
                   STD_ROWS)
     return out
@@ -213,20 +214,12 @@ def spatial(models):
     return models["spatial"][0]
 
 
-SPATIAL_XML = _spatial_xml()
-
 
 def _same_row(row, expected, atol=1e-9):
     """Rows equal to ``atol``, the angles α and θ modulo 2π."""
     diff = np.asarray(row, dtype=float) - np.asarray(expected, dtype=float)
-    diff[[0, 3]] = (diff[[0, 3]] + math.pi) % (2 * math.pi) - math.pi
+    diff[[0, 3]] = wrap_angle(diff[[0, 3]])
     return bool(np.all(np.abs(diff) <= atol))
-
-
-def _set(t, i, col, value):
-    t = np.array(t, dtype=float)
-    t[i, col] = value
-    return t
 
 
 def _add(t, i, col, delta):
@@ -243,16 +236,6 @@ def _flip_z(t, i):
     t[i, 3] *= -1
     if i + 1 < len(t):
         t[i + 1, 0] += math.pi
-    return t
-
-
-def _flip_x(t, i):
-    """B_i → B_i Rot_z(π) (x_i, y_i flipped): θ_i + π; the next row: −α_i, −a_i, θ + π."""
-    t = np.array(t, dtype=float)
-    t[i, 3] += math.pi
-    t[i + 1, 0] *= -1
-    t[i + 1, 1] *= -1
-    t[i + 1, 3] += math.pi
     return t
 
 

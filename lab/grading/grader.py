@@ -5,10 +5,9 @@ grader drops, and to refuse a file it cannot read), then runs pytest on the chec
 (``lab/grading/checks`` and, optionally, a folder of hidden instructor checks) in a **separate
 process** with :mod:`lab.grading.plugin` loaded, and reads the per-check results that process
 writes as JSON. The student's code runs in a third process, started by the plugin (see
-:mod:`lab.grading.isolation.sandbox`), so neither the student's code nor a crashing check can take
-this
-process down: if the check run dies, times out or leaves no results, every check scores 0 and
-:attr:`GradeResult.error` says why.
+:mod:`lab.grading.isolation.sandbox`), so neither the student's code nor a crashing check can
+take this process down: if the check run dies, times out or leaves no results, every check
+scores 0 and :attr:`GradeResult.error` says why.
 
 The check run imports nothing a student could write: the checks (and ``--hidden-dir``) are
 copied into a private (0700) run folder and collected from there, with that folder as pytest's
@@ -164,9 +163,9 @@ class GradeResult:
     exercises: tuple[int, ...] | None = None
     selection: str = ""
     broken: tuple = ()
-    #: The sandbox probe's result for this run (:class:`lab.grading.isolation.probe.ProbeResult`),
-    #: when
-    #: one was made (``python -m lab grade`` always makes one); the report states it.
+    #: The sandbox probe's result for this run (:class:`lab.grading.isolation.probe
+    #: .ProbeResult`), when one was made (``python -m lab grade`` always makes one); the
+    #: report states it.
     isolation: object | None = None
     #: The imports left out because the grading has no such module (``import lab``, see
     #: :attr:`lab.grading.source.Submission.excluded`); the report says so once.

@@ -35,8 +35,7 @@ The image that ``setup.sh`` leaves
 - ``/autograder/source/`` (the lab, its checks, ``hidden/``, the scripts) and
   ``/autograder/venv/`` (the interpreter's site-packages, the lab's editable install): root
   only (:func:`lab.grading.isolation.permissions.lock_away`: group and others lose every
-  permission).
-  The venv's ``python3`` is a symbolic link to the system's interpreter, which stays
+  permission). The venv's ``python3`` is a symbolic link to the system's interpreter, which stays
   executable; its standard library (``/usr/lib/python3.X``) stays world-readable.
 
 What the bundle guarantees in Gradescope's container
@@ -488,12 +487,11 @@ def prepare(root, source=None, probe: bool = True
     """What ``setup.sh`` does once the lab is installed, in the autograder's ``root``:
 
     1. :func:`build_runtime` in ``root/student-runtime``;
-    2. :func:`lab.grading.isolation.permissions.lock_away` of ``source`` (default ``root/source``:
-    the
-       lab, its checks, the hidden checks) and of ``root/venv`` (a symbolic link is left alone);
-    3. with ``probe``, :func:`lab.grading.isolation.probe.run_probe` as ``run_autograder`` will run
-    it
-       (``LAB_STUDENT_RUNTIME`` set, the bundle's hidden checks as canaries).
+    2. :func:`lab.grading.isolation.permissions.lock_away` of ``source`` (default
+       ``root/source``: the lab, its checks, the hidden checks) and of ``root/venv`` (a
+       symbolic link is left alone);
+    3. with ``probe``, :func:`lab.grading.isolation.probe.run_probe` as ``run_autograder`` will
+       run it (``LAB_STUDENT_RUNTIME`` set, the bundle's hidden checks as canaries).
 
     Returns (the runtime, the paths locked, the probe's :class:`ProbeResult` or None).
     """

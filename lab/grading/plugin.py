@@ -51,10 +51,9 @@ earns a credit between 0 and 1 by one of three rules, so that a function that ig
   errors cost in proportion to their class. Both classes must be present.
 
 A check scores 0 when it could not run (its setup failed, a
-:class:`~lab.grading.isolation.sandbox.StudentError` escaped, ``cases.require`` failed, the check
-raised
-anything but an assertion) or when it failed with no case recorded; full points when it passed,
-with or without cases. A check with a failing or an uncredited case fails.
+:class:`~lab.grading.isolation.sandbox.StudentError` escaped, ``cases.require`` failed, the
+check raised anything but an assertion) or when it failed with no case recorded; full points
+when it passed, with or without cases. A check with a failing or an uncredited case fails.
 
 Workers: the visible checks run first, all in one student process; the hidden ones after them,
 in a **fresh** process started once the visible one is closed, so that nothing a hidden check

@@ -9,7 +9,9 @@ large, too deep, links, FIFOs) are generated in tmp_path; each test names its or
 
 from __future__ import annotations
 
+import contextlib
 import errno
+import io
 import json
 import math
 import os
@@ -20,6 +22,7 @@ import nbformat
 import numpy as np
 import pytest
 
+from lab.grading import source
 from lab.grading.source import (
     MAX_BYTES,
     MAX_CODE_CHARS,
@@ -27,6 +30,7 @@ from lab.grading.source import (
     Submission,
     load_submission,
 )
+from lab.locale import say
 from lab.rotations import rot_x as lab_rot_x
 
 pytestmark = pytest.mark.usefixtures("english")  # they read the English feedback
@@ -43,6 +47,15 @@ NEEDS_ITS_OWN_PROCESS = ("test_a_too_deep_cell_is_dropped_and_the_others_kept",
                          "test_no_two_threads_parse_at_once")
 
 
+def _parse_here(argv: list[str]) -> tuple[int, str]:
+    """The parsing process's code (``_parse_in_this_process``) run in this process: its return
+    value and what it wrote on stdout."""
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        code = source._parse_in_this_process(argv)
+    return code, out.getvalue()
+
+
 @pytest.fixture(autouse=True)
 def _parse_here_under_mutmut(request, monkeypatch):
     """Only under mutmut: ``load_submission``'s child process replaced by its code
@@ -51,19 +64,11 @@ def _parse_here_under_mutmut(request, monkeypatch):
         return
     if request.node.originalname in NEEDS_ITS_OWN_PROCESS:
         pytest.skip("needs the parsing process (not run under mutation testing)")
-    import contextlib
-    import io
     import resource
-    import subprocess
     import types
 
-    from lab.grading import source
-
     def run(cmd, **kwargs):
-        out = io.StringIO()
-        with contextlib.redirect_stdout(out):
-            source._parse_in_this_process(cmd[-2:])
-        return subprocess.CompletedProcess(cmd, 0, out.getvalue().encode(), b"")
+        return subprocess.CompletedProcess(cmd, 0, _parse_here(cmd[-2:])[1].encode(), b"")
 
     monkeypatch.setattr(resource, "setrlimit", lambda *args: None)
     monkeypatch.setattr(source, "subprocess", types.SimpleNamespace(
@@ -699,8 +704,6 @@ def test_a_list_of_one_exercise_and_the_note_names_the_key(tmp_path):
 # instructor reads), filled with the file's own name or path and the reason found here
 # independently (os.strerror, the decoder's and json's own errors).
 
-from lab.grading import source  # noqa: E402
-from lab.locale import say  # noqa: E402
 
 
 def _en(key, **fields):
@@ -851,15 +854,10 @@ def test_a_parse_that_takes_too_long_names_the_file_and_the_time(tmp_path, monke
                                  seconds=source.PARSE_LIMITS["seconds"])
 
 
-def _child(argv, monkeypatch):
+def _child(argv):
     """The parsing process's code run here: (its return value, its reply)."""
-    import contextlib
-    import io
-
-    out = io.StringIO()
-    with contextlib.redirect_stdout(out):
-        code = source._parse_in_this_process(argv)
-    return code, json.loads(out.getvalue())
+    code, out = _parse_here(argv)
+    return code, json.loads(out)
 
 
 def test_the_parsing_process_sets_its_limits_first_and_replies_one_line(tmp_path, monkeypatch):
@@ -870,7 +868,7 @@ def test_the_parsing_process_sets_its_limits_first_and_replies_one_line(tmp_path
     calls = []
     monkeypatch.setattr(resource, "setrlimit", lambda which, pair: calls.append((which, pair)))
     path = _py(tmp_path, ROT_X)
-    code, reply = _child(["source.py", str(path)], monkeypatch)
+    code, reply = _child(["source.py", str(path)])
     memory, seconds = source.PARSE_LIMITS["memory_bytes"], source.PARSE_LIMITS["seconds"]
     assert calls == [(resource.RLIMIT_AS, (memory, memory)),
                      (resource.RLIMIT_CPU, (seconds, seconds + 1))]
@@ -880,7 +878,7 @@ def test_the_parsing_process_sets_its_limits_first_and_replies_one_line(tmp_path
 def test_without_resource_the_parsing_process_still_parses(tmp_path, monkeypatch):
     """Not POSIX (no ``resource``): parsed without the limits, not a crash."""
     monkeypatch.setitem(sys.modules, "resource", None)  # import resource -> ImportError
-    code, reply = _child(["source.py", str(_py(tmp_path, ROT_X))], monkeypatch)
+    code, reply = _child(["source.py", str(_py(tmp_path, ROT_X))])
     assert code == 0 and reply["ok"] is True
 
 
@@ -905,7 +903,7 @@ def test_the_parsing_process_replies_each_failure_as_a_message(raised, error, tm
         raise raised()
 
     monkeypatch.setattr(source, "_load", fail)
-    code, reply = _child(["source.py", str(tmp_path / "alice.py")], monkeypatch)
+    code, reply = _child(["source.py", str(tmp_path / "alice.py")])
     assert code == 0 and reply == {"ok": False, "error": error}
 
 

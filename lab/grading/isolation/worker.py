@@ -1,10 +1,10 @@
 """The sandbox worker: imports one submission and calls its functions on request.
 
 Run by :mod:`lab.grading.isolation.sandbox`, *by path*, as ``python -I -S -B worker.py`` in a
-scrubbed
-environment, a scratch directory and its own session. It must not import :mod:`lab` (nor could
-it: ``-S`` leaves site-packages off ``sys.path``; the trusted side passes the one directory that
-holds numpy). Everything the student's code does happens in this process and its children.
+scrubbed environment, a scratch directory and its own session. It must not import :mod:`lab`
+(nor could it: ``-S`` leaves site-packages off ``sys.path``; the trusted side passes the one
+directory that holds numpy). Everything the student's code does happens in this process and
+its children.
 
 Protocol: one JSON line each way over private copies of the stdin/stdout pipes (fds 0, 1 and 2
 are then pointed at ``/dev/null``, so the student's prints go nowhere).
